@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The project's test command: execute every notebook (cells flagged `#| notest` are skipped), then pytest tests/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -x .venv/bin/python ] && . .venv/bin/activate
+export MUJOCO_GL=${MUJOCO_GL:-egl}
+nbdev-test --n-workers 2 --timing
+python -m pytest -q tests
