@@ -1,1 +1,15 @@
+"""A literate, tested reproduction of EUCLID (Yuan et al., ICLR 2023): model-based unsupervised RL with a multi-choice dynamics model
+
+Modules:
+
+- `euclid_nb.agent`: The acting and learning halves of TD-MPC (from scratch) and EUCLID (reward-free pre-training with H phases, zero-shot head selection, fine-tuning), on the shared TOLD, planner, diversity and intrinsic-reward pieces.
+- `euclid_nb.buffer`: Episodic replay in preallocated tensors: a ring of transitions, uniform sub-trajectory windows that never cross an episode boundary, per-transition tags (the pre-training phase that collected them) and named extras.
+- `euclid_nb.ddpg`: URLB's DDPG agent on states, pre-trained with an intrinsic reward (Disagreement, APT, DIAYN, CIC) and fine-tuned on the task reward: the model-free baselines EUCLID is compared with.
+- `euclid_nb.demo`: The README's main job: pre-train EUCLID (Disagreement) on walker, fine-tune it on walker_stand, and compare with TD-MPC trained from scratch with the same fine-tuning frames. Prints a table and saves a figure.
+- `euclid_nb.envs`: The URLB task suite (walker, quadruped, jaco) and EUCLID's humanoid extension, as `dm_env` environments with flat float32 observations, actions in $[-1, 1]$ and EUCLID's action repeat.
+- `euclid_nb.multihead`: EUCLID's multi-choice dynamics model: one shared backbone, H prediction heads evaluated in one batched matmul, and a head per sample so that a batch mixing pre-training phases trains each head on its own phase's data.
+- `euclid_nb.results`: The run store: every run folder under `results/` (its `config.json` and `eval.csv`) as one table, summaries with their budgets, normalized scores, and the plots that `figures/` is rendered from.
+- `euclid_nb.told`: TD-MPC's task-oriented latent dynamics model with EUCLID's multi-head dynamics: encoder, latent dynamics, reward, twin Q and policy; the TOLD loss over a sub-trajectory, the target network and the DDPG-style policy update.
+- `euclid_nb.train`: TD-MPC from scratch, EUCLID's reward-free pre-training and its fine-tuning with zero-shot head selection: one loop, with evaluation, logs, snapshots, checkpoints and exact resume."""
+
 __version__ = "0.1.0"

@@ -1,0 +1,62 @@
+"Planner robustness over many seeds and random models (the notebook 08_planner holds the worked tests)."
+import pytest
+import torch
+from euclid_nb.config import PlannerConfig, make_config
+from euclid_nb.planner import Planner, StubModel, bench_planner
+
+
+class Bandit:
+    "The latent is the best action; reward -|a - z|^2; Q = 0; policy 0."
+    def next(self, z, a, head=0): return z
+    def reward(self, z, a): return -((a - z) ** 2).sum(-1)
+    def Q(self, z, a, cond=None): return torch.zeros(len(z)), torch.zeros(len(z))
+    def pi(self, z, std=0.0, cond=None): return torch.zeros_like(z)
+
+
+class Flaky(StubModel):
+    "A random model that emits NaN/inf in a random part of its outputs."
+    def __init__(self, *a, p=0.3, **kw): super().__init__(*a, **kw); self.p = p
+    def _spoil(self, x):
+        m = torch.rand(x.shape[0], device=x.device) < self.p
+        bad = torch.where(torch.rand(x.shape[0], device=x.device) < 0.5, float("nan"), float("inf")).to(x.dtype)
+        return torch.where(m.view(-1, *[1] * (x.dim() - 1)), bad.view(-1, *[1] * (x.dim() - 1)), x)
+    def next(self, z, a, head=0): return self._spoil(super().next(z, a, head))
+    def reward(self, z, a): return self._spoil(super().reward(z, a))
+    def Q(self, z, a, cond=None): q1, q2 = super().Q(z, a); return self._spoil(q1), q2
+    def pi(self, z, std=0.0, cond=None): return self._spoil(super().pi(z, std))
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_random_models_give_bounded_finite_actions(seed):
+    torch.manual_seed(seed)
+    cfg = make_config("smoke", "planner.horizon_schedule_frames=100", "planner.std_schedule_frames=100").planner
+    model = (StubModel if seed % 2 else Flaky)(8, 3, hidden=16, num_heads=2)
+    p = Planner(cfg, 3)
+    for step in range(6):
+        a = p.plan(model, 5 * torch.randn(2, 8), head=step % 2, eval_mode=bool(step % 3 == 0), frame=40 * step)
+        assert a.shape == (2, 3) and torch.isfinite(a).all() and a.abs().max() <= 1
+        assert torch.isfinite(p.mean).all() and p.mean.shape == (2, p.horizon(40 * step), 3)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_bandit_optimum_over_seeds(seed):
+    torch.manual_seed(100 + seed)
+    cfg = make_config("cpu", "planner.horizon=1", "planner.min_std=0.01").planner
+    star = 1.6 * torch.rand(3, 4) - 0.8
+    a = Planner(cfg, 4).plan(Bandit(), star, eval_mode=True)
+    assert (a - star).abs().max() < 0.03
+
+
+def test_single_latent_and_training_noise():
+    torch.manual_seed(0)
+    cfg = make_config("cpu", "planner.horizon=1", "planner.min_std=0.2").planner
+    star = torch.tensor([0.3, -0.2])
+    p = Planner(cfg, 2)
+    acts = torch.stack([p.plan(Bandit(), star) for _ in range(40)])
+    assert acts.shape == (40, 2)
+    assert acts.std(0).min() > 0.1  # training adds sigma (>= min_std) noise
+    assert (acts.mean(0) - star).abs().max() < 0.15
+
+
+def test_bench_planner_runs():
+    assert bench_planner(StubModel(8, 2, hidden=16), 8, make_config("smoke").planner, seconds=0.05) > 0
