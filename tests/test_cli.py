@@ -1,0 +1,57 @@
+"The `euclid` command end to end at the smoke profile: outputs, resume, and clear errors."
+import csv, json, os, subprocess, sys
+from pathlib import Path
+import pytest
+
+ENV = {**os.environ, "OMP_NUM_THREADS": "1"}
+
+def euclid(*args, check=True):
+    cmd = [sys.executable, "-c", "from euclid_nb.cli import main; main()", *args, "--no-progress"]  # = the `euclid` script
+    r = subprocess.run(cmd, capture_output=True, text=True, env=ENV)
+    if check: assert r.returncode == 0, r.stdout + r.stderr
+    return r
+
+def rows(path): return list(csv.DictReader(open(path)))
+
+def test_train_writes_config_eval_and_resumes(tmp_path):
+    out = tmp_path / "tdmpc"
+    euclid("train", "--agent", "tdmpc", "--task", "walker_stand", "--profile", "smoke", "--seed", "2", "--out", str(out),
+           "--set", "planner.iterations=3")
+    cfg = json.loads((out / "config.json").read_text())
+    assert (cfg["method"], cfg["task"], cfg["profile"], cfg["seed"], cfg["planner"]["iterations"]) == ("tdmpc", "walker_stand", "smoke", 2, 3)
+    ev = rows(out / "eval.csv")
+    assert [int(r["frame"]) for r in ev] == [0, 200, 400]
+    assert (out / "checkpoint.pt").exists() and rows(out / "train.csv")
+    before = (out / "eval.csv").read_text()
+    euclid("train", "--agent", "tdmpc", "--task", "walker_stand", "--profile", "smoke", "--seed", "2", "--out", str(out),
+           "--set", "planner.iterations=3")  # a finished run: resuming changes nothing
+    assert (out / "eval.csv").read_text() == before
+
+@pytest.mark.parametrize("agent,explore", [("euclid", "disagreement"), ("euclid", "diayn"), ("ddpg", "cic")])
+def test_pretrain_then_finetune(tmp_path, agent, explore):
+    pt, ft = tmp_path / "pt", tmp_path / "ft"
+    euclid("pretrain", "--agent", agent, "--explore", explore, "--domain", "walker", "--profile", "smoke", "--out", str(pt))
+    snap = pt / "snapshot_400.pt"
+    assert snap.exists() and (pt / "snapshot_200.pt").exists()
+    euclid("finetune", "--snapshot", str(snap), "--task", "walker_walk", "--profile", "smoke", "--out", str(ft))
+    cfg = json.loads((ft / "config.json").read_text())
+    assert cfg["snapshot"] == str(snap.resolve()) and cfg["method"] == agent and cfg["mode"] == "finetune"
+    assert int(rows(ft / "eval.csv")[-1]["frame"]) == 400
+    if agent == "euclid":
+        hs = json.loads((ft / "head_selection.json").read_text())
+        assert len(hs["zero_shot_returns"]) == 2 and hs["chosen_head"] in (0, 1)
+
+def test_ddpg_from_scratch_uses_action_repeat_1(tmp_path):
+    out = tmp_path / "ddpg"
+    euclid("train", "--agent", "ddpg", "--task", "walker_stand", "--profile", "smoke", "--out", str(out))
+    tr = rows(out / "train.csv")
+    assert int(tr[0]["frame"]) == 100  # 100-frame smoke episodes, one frame per step
+
+@pytest.mark.parametrize("args,msg", [
+    (["train", "--task", "walker_sit"], "unknown task 'walker_sit'"),
+    (["train", "--task", "walker_stand", "--set", "model.mlp_dim=-3"], "model.mlp_dim: must be an int > 0"),
+    (["finetune", "--snapshot", "README.md", "--task", "walker_walk"], "not a readable torch snapshot"),
+])
+def test_bad_input_is_a_clear_error(tmp_path, args, msg):
+    r = euclid(*args, "--profile", "smoke", "--out", str(tmp_path / "x"), check=False)
+    assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
