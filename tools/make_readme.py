@@ -21,7 +21,7 @@ def render(nb_path=ROOT / "nbs" / "index.ipynb") -> str:
     for cell in nb["cells"]:
         src = "".join(cell["source"])
         if cell["cell_type"] == "markdown":
-            out.append(src.strip()); continue
+            out.append(src.strip().replace("](../", "](")); continue  # links relative to nbs/ -> to the repo root
         if cell["cell_type"] != "code": continue
         d = _directives(src)
         if "hide" in d or "default_exp" in d: continue
@@ -29,7 +29,8 @@ def render(nb_path=ROOT / "nbs" / "index.ipynb") -> str:
         if "echo" not in d and code: out.append(f"```python\n{code}\n```")
         for o in cell.get("outputs", []):
             if o.get("output_type") == "stream": text = "".join(o["text"])
-            elif "data" in o and "text/markdown" in o["data"]: out.append("".join(o["data"]["text/markdown"]).strip()); continue
+            elif "data" in o and "text/markdown" in o["data"]:
+                out.append("".join(o["data"]["text/markdown"]).strip().replace("](../", "](")); continue
             elif "data" in o and "text/plain" in o["data"]: text = "".join(o["data"]["text/plain"])
             else: continue
             if text.strip(): out.append(f"```\n{text.rstrip()}\n```")
