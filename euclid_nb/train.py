@@ -47,7 +47,9 @@ class CSVLog:
 
     def truncate(self, n: int):
         "Keep only the first `n` rows (used on resume: rows after the checkpoint are redone)."
-        rows = self.rows()[:n]
+        rows = self.rows()
+        if len(rows) <= n: return  # nothing to drop (and no empty file for a log that was never written)
+        rows = rows[:n]
         with open(self.path, "w", newline="") as f:
             w = csv.DictWriter(f, self.fields); w.writeheader(); w.writerows(rows)
 
