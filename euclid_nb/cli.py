@@ -1,4 +1,4 @@
-"""`euclid train | pretrain | finetune | demo | bench`: the project's runs from the shell.
+"""`euclid train | pretrain | finetune | zero-shot | demo | bench`: the project's runs from the shell.
 
 Docs: https://euclid-nb.github.io/euclid_nb/cli.html.md"""
 
@@ -40,6 +40,15 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--snapshot", required=True)
     f.add_argument("--task", required=True)
     _common(f, "train.train_frames (environment frames)")
+    z = sub.add_parser("zero-shot", help="each head's zero-shot return on tasks of a snapshot's domain (RQ4a)")
+    z.add_argument("--snapshot", required=True)
+    z.add_argument("--tasks", default=None, help="comma-separated tasks (default: all tasks of the snapshot's domain)")
+    z.add_argument("--episodes", type=int, default=5, help="evaluation episodes per head and task")
+    z.add_argument("--profile", default="cpu", help=f"planner and evaluation settings: one of {', '.join(PROFILES)}")
+    z.add_argument("--seed", type=int, default=0)
+    z.add_argument("--out", required=True, help="run folder (zero_shot.json; an existing one is resumed)")
+    z.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    z.add_argument("--no-progress", action="store_true")
     d = sub.add_parser("demo", help="the README's main job: a small EUCLID vs TD-MPC comparison on walker (CPU, ~20 min)")
     d.add_argument("--out", default="results/demo")
     d.add_argument("--seeds", type=int, default=1)
@@ -68,13 +77,9 @@ def build_config(args) -> tuple:
                           domain=args.domain, seed=args.seed)
         if args.frames: cfg = cfg.override(f"pretrain.pretrain_frames={args.frames}")
         return cfg, "pretrain"
-    from euclid_nb.train import open_snapshot
-    snap = open_snapshot(args.snapshot)
-    base = make_config(args.profile, method=snap["config"].method, task=args.task, seed=args.seed).to_dict()
+    from euclid_nb.train import open_snapshot, finetune_config
     # the architecture, the exploration module it carries and the env settings are the snapshot's
-    for sec in ("model", "explore", "ddpg", "env"): base[sec] = snap["config"].to_dict()[sec]
-    from euclid_nb.config import from_dict
-    cfg = from_dict(base).override(*args.overrides)
+    cfg = finetune_config(open_snapshot(args.snapshot), args.profile, args.task, args.seed, tuple(args.overrides))
     if args.frames: cfg = cfg.override(f"train.train_frames={args.frames}")
     return cfg, "finetune"
 
@@ -88,6 +93,15 @@ def main(argv=None):
         if args.command == "demo":
             from euclid_nb.demo import run_demo
             run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, progress=not args.no_progress); return
+        if args.command == "zero-shot":
+            from euclid_nb.train import open_snapshot
+            from euclid_nb.envs import TASKS, domain_of
+            from euclid_nb.zero_shot import run_zero_shot
+            tasks = args.tasks.split(",") if args.tasks else [t for t in TASKS if domain_of(t) == open_snapshot(args.snapshot)["domain"]]
+            res = run_zero_shot(args.snapshot, tasks, args.out, profile=args.profile, seed=args.seed, episodes=args.episodes,
+                                overrides=tuple(args.overrides), progress=not args.no_progress)
+            for t, r in res["tasks"].items(): print(f"{t}: returns per head {r['returns']}, best head {r['best_head']}")
+            print(f"done: {args.out}"); return
         cfg, mode = build_config(args)
         from euclid_nb.train import run
         out = run(cfg, args.out, mode=mode, snapshot=getattr(args, "snapshot", None), progress=not args.no_progress)

@@ -22,7 +22,9 @@ def run_label(cfg: dict) -> str:
     if cfg.get("method") == "ddpg":
         return "DDPG (scratch)" if cfg.get("mode") == "scratch" else f"DDPG + {cfg['explore']['method']}"
     name = "EUCLID" if cfg["model"]["num_heads"] > 1 else "EUCLID w/o MCL"
-    return f"{name} ({cfg['explore']['method']})"
+    if cfg["model"].get("shared_backbone") is False: name += " (separate models)"
+    fresh = [k[len("reuse_"):] for k, v in (cfg.get("finetune") or {}).items() if k.startswith("reuse_") and v is False]
+    return f"{name} ({cfg['explore']['method']}" + (f"; fresh {', '.join(fresh)})" if fresh else ")")
 
 def load_runs(root="results") -> pd.DataFrame:
     "One row per evaluation of every run under `root`, with the run's identity and budget."

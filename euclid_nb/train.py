@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import torch
 from tqdm.auto import tqdm
-from .config import Config, ConfigError, load_config, resolve_device, set_seed
+from .config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
 from .envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from .buffer import ReplayBuffer
 from .agent import Agent, save_snapshot, load_snapshot, finetune_agent, select_head, phase_at, SNAPSHOT_FORMAT, SnapshotError
@@ -21,7 +21,8 @@ from .ddpg import DDPGAgent, save_ddpg_snapshot, load_ddpg_snapshot, finetune_dd
 
 # %% auto #0
 __all__ = ['AGENTS', 'SNAPSHOT_IO', 'CSVLog', 'prepare_run_dir', 'rng_state', 'set_rng_state', 'save_checkpoint',
-           'load_checkpoint', 'evaluate', 'LoopState', 'snapshot_io', 'open_snapshot', 'action_repeat', 'run']
+           'load_checkpoint', 'evaluate', 'LoopState', 'snapshot_io', 'open_snapshot', 'finetune_config',
+           'action_repeat', 'run']
 
 # %% ../nbs/11_train.ipynb #a4c2bb7a
 class CSVLog:
@@ -151,6 +152,17 @@ def open_snapshot(path) -> dict:
     try: fmt = torch.load(path, map_location="cpu", weights_only=True).get("format")
     except Exception: fmt = None
     return SNAPSHOT_IO.get(fmt, SNAPSHOT_IO[SNAPSHOT_FORMAT])[1](path)  # the EUCLID loader explains what is wrong
+
+def finetune_config(snap: dict, # from `open_snapshot`
+                    profile: str, # the fine-tuning run's profile (its train/planner/finetune sections)
+                    task: str, # downstream task
+                    seed: int = 0, # run seed
+                    overrides: tuple = (), # `section.key=value` strings, applied last
+                   ) -> Config:
+    "The config of a run that starts from `snap`: `profile`'s settings, the snapshot's model, explore, ddpg and env."
+    base = make_config(profile, method=snap["config"].method, task=task, seed=seed).to_dict()
+    for sec in ("model", "explore", "ddpg", "env"): base[sec] = snap["config"].to_dict()[sec]
+    return from_dict(base).override(*overrides)
 
 def _budget(cfg: Config, mode: str) -> int:
     return cfg.pretrain.pretrain_frames if mode == "pretrain" else cfg.train.train_frames

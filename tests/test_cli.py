@@ -40,6 +40,12 @@ def test_pretrain_then_finetune(tmp_path, agent, explore):
     if agent == "euclid":
         hs = json.loads((ft / "head_selection.json").read_text())
         assert len(hs["zero_shot_returns"]) == 2 and hs["chosen_head"] in (0, 1)
+        zs = tmp_path / "zs"
+        r = euclid("zero-shot", "--snapshot", str(snap), "--tasks", "walker_walk,walker_run", "--episodes", "2",
+                   "--profile", "smoke", "--out", str(zs))
+        res = json.loads((zs / "zero_shot.json").read_text())
+        assert list(res["tasks"]) == ["walker_walk", "walker_run"] and res["pretrain_frames"] == 400
+        assert all(len(t["returns"]) == 2 for t in res["tasks"].values()) and "best head" in r.stdout
 
 def test_ddpg_from_scratch_uses_action_repeat_1(tmp_path):
     out = tmp_path / "ddpg"
