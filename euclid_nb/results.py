@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 # %% auto #0
-__all__ = ['run_label', 'load_runs', 'summarize', 'expert_normalized', 'plot_curves']
+__all__ = ['run_label', 'load_runs', 'summarize', 'expert_normalized', 'plot_curves', 'final_returns', 'plot_final']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -83,6 +83,36 @@ def plot_curves(df: pd.DataFrame, # from `load_runs`
         ax.set_xlabel("fine-tuning / training frames"); ax.set_ylabel("episode return")
         ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda x, _: f"{x / 1000:g}k"))
         ax.legend(fontsize=8)
+    if title: fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    if path is not None: Path(path).parent.mkdir(parents=True, exist_ok=True); fig.savefig(path, dpi=120)
+    return fig
+
+# %% ../nbs/12_results.ipynb #6aff2702
+def final_returns(df: pd.DataFrame) -> pd.DataFrame:
+    "One row per run: its last evaluation (frame and return) and identity."
+    keys = ["run", "label", "task", "seed", "profile", "pretrain_frames", "train_frames"]
+    return df.sort_values("frame").groupby(keys).agg(frame=("frame", "last"), final=("episode_return", "last")).reset_index()
+
+def plot_final(df: pd.DataFrame, # from `load_runs`
+               by: str = "label", # the column that names the variants (x axis)
+               path=None, # save the figure here (PNG)
+               title: str = "", order=None, # x order (default sorted)
+               xlabel: str | None = None):
+    "Final evaluation return per variant: the mean over seeds as a bar, each seed as a dot, one panel per task."
+    import matplotlib; matplotlib.use("Agg")
+    import matplotlib.pyplot as plt, seaborn as sns
+    fin = final_returns(df)
+    tasks = sorted(fin.task.unique())
+    order = list(order or sorted(fin[by].unique()))
+    fig, axes = plt.subplots(1, len(tasks), figsize=(max(4.5, 1.2 * len(order) + 2) * len(tasks), 3.8), squeeze=False)
+    for ax, task in zip(axes[0], tasks):
+        d = fin[fin.task == task]
+        sns.barplot(d, x=by, y="final", order=order, errorbar=None, ax=ax, color="#9ecae1")
+        sns.stripplot(d, x=by, y="final", order=order, ax=ax, color="k", size=5, jitter=0.1)
+        ax.set_title(f"{task} ({d.profile.iloc[0]} profile, {d.seed.nunique()} seeds)", fontsize=9)
+        ax.set_xlabel(xlabel or by); ax.set_ylabel("final episode return")
+        ax.tick_params(axis="x", labelsize=8, rotation=20)
     if title: fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     if path is not None: Path(path).parent.mkdir(parents=True, exist_ok=True); fig.savefig(path, dpi=120)
