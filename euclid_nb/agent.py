@@ -17,8 +17,8 @@ from .diversity import PolicyEnsemble, diversity_loss
 from .intrinsic import Transitions, make_intrinsic
 
 # %% auto #0
-__all__ = ['SNAPSHOT_FORMAT', 'SNAPSHOT_KEYS', 'REUSABLE', 'latent_dim_for', 'Agent', 'act', 'begin_episode', 'update',
-           'phase_at', 'begin_phase', 'phase_policies', 'agent_state', 'load_agent_state', 'SnapshotError',
+__all__ = ['SNAPSHOT_FORMAT', 'SNAPSHOT_KEYS', 'REUSABLE', 'latent_dim_for', 'LoopAgent', 'Agent', 'act_batch', 'begin_episode',
+           'update', 'phase_at', 'begin_phase', 'phase_policies', 'agent_state', 'load_agent_state', 'SnapshotError',
            'save_snapshot', 'load_snapshot', 'finetune_agent', 'use_head', 'select_head']
 
 # %% ../nbs/09_agent.ipynb #1c8956c4
@@ -26,7 +26,53 @@ def latent_dim_for(cfg: Config, domain: str) -> int:
     "EUCLID's latent size: 50, humanoid 100 (Table 5)."
     return cfg.model.latent_dim_humanoid if domain == "humanoid" else cfg.model.latent_dim
 
-class Agent:
+class LoopAgent:
+    "What the training loop (`euclid_nb.train.run`) asks of an agent; `Agent` and `DDPGAgent` answer it."
+    mode: str = "scratch"  # scratch | pretrain | finetune
+    explore = None  # the intrinsic-reward module, or None
+    seed_burst: bool = False  # when the random frames end, make one update per agent step so far at once (TD-MPC)
+    selects_head: bool = False  # the run starts with one zero-shot episode per dynamics head (EUCLID fine-tuning)
+
+    @property
+    def acts_randomly(self) -> bool:
+        "Naive pre-training (`explore.method=random`): a uniformly random policy."
+        return self.mode == "pretrain" and getattr(self.explore, "acts_randomly", False)
+
+    @property
+    def random_frames(self) -> int:
+        "Frames of uniform random actions at the start of a run."
+        raise NotImplementedError
+
+    @property
+    def learning_starts(self) -> int:
+        "Frames collected before the first update."
+        raise NotImplementedError
+
+    @property
+    def update_horizon(self) -> int:
+        "Transitions per sampled sub-trajectory (the replay sample length)."
+        raise NotImplementedError
+
+    @torch.no_grad()
+    def act(self, obs: np.ndarray, # [obs_dim] or [B, obs_dim]
+            eval_mode: bool = False, # no exploration noise
+            frame: int = 0, # environment frames so far (planner schedules)
+            random: bool = False, # uniform random action (seed frames)
+           ) -> np.ndarray:
+        "Action(s) in [-1, 1] for `obs`: uniform when `random` or in naive pre-training, else the agent's `act_batch`."
+        o = torch.as_tensor(np.asarray(obs, dtype=np.float32), device=self.device)
+        single = o.dim() == 1
+        if single: o = o[None]
+        if random or self.acts_randomly: a = torch.rand(o.shape[0], self.action_dim, device=self.device) * 2 - 1
+        else: a = self.act_batch(o, eval_mode=eval_mode, frame=frame)
+        a = a.clamp(-1, 1).cpu().numpy()
+        return a[0] if single else a
+
+    def act_batch(self, obs: torch.Tensor, eval_mode: bool = False, frame: int = 0) -> torch.Tensor:
+        "The agent's actions for a batch `obs` `[B, obs_dim]` on its device (before clamping)."
+        raise NotImplementedError
+
+class Agent(LoopAgent):
     "TD-MPC / EUCLID agent: TOLD world model, MPPI mixture planner, optional intrinsic reward and policy ensemble."
     def __init__(self, obs_dim: int, # flat observation size
                  action_dim: int, # action size (actions in [-1, 1])
@@ -50,12 +96,7 @@ class Agent:
         self.head = 0
         self.skill = None  # current skill [skill_dim] (DIAYN/CIC), or None
 
-    @property
-    def acts_randomly(self) -> bool:
-        "Naive pre-training: a uniformly random policy."
-        return self.mode == "pretrain" and getattr(self.explore, "acts_randomly", False)
-
-    # -- what the training loop asks of an agent (`euclid_nb.ddpg.DDPGAgent` answers the same questions)
+    # -- what the training loop asks of an agent (`LoopAgent`)
     @property
     def random_frames(self) -> int:
         "Frames of uniform random actions at the start of a run (TD-MPC's seed steps; none when fine-tuning)."
@@ -85,28 +126,18 @@ def _cond(self, batch: int):
     return self.skill.to(self.device).expand(batch, -1)
 
 @torch.no_grad()
-def act(self: Agent, obs: np.ndarray, # [obs_dim] or [B, obs_dim]
-        eval_mode: bool = False, # no exploration noise
-        frame: int = 0, # environment frames so far (planner schedules)
-        random: bool = False, # uniform random action (seed frames)
-       ) -> np.ndarray:
-    "Action(s) in [-1, 1] for `obs`."
-    o = torch.as_tensor(np.asarray(obs, dtype=np.float32), device=self.device)
-    single = o.dim() == 1
-    if single: o = o[None]
-    if random or self.acts_randomly:
-        a = torch.rand(o.shape[0], self.action_dim, device=self.device) * 2 - 1
-    else:
-        z = self.model.encode(o)
-        cond = _cond(self, z.shape[0])
-        if self.mode == "pretrain":
-            a = self.model.pi(z, std=0.0 if eval_mode else self.cfg.model.policy_noise, cond=cond)
-        else:
-            a = self.planner.plan(self.model, z, head=self.head, eval_mode=eval_mode, frame=frame, cond=cond)
-    a = a.clamp(-1, 1).cpu().numpy()
-    return a[0] if single else a
+def act_batch(self: Agent, obs: torch.Tensor, # [B, obs_dim] on the agent's device
+              eval_mode: bool = False, # no exploration noise
+              frame: int = 0, # environment frames so far (planner schedules)
+             ) -> torch.Tensor:
+    "Pre-training: the current policy plus noise; otherwise the planner with the chosen head (`LoopAgent.act` wraps it)."
+    z = self.model.encode(obs)
+    cond = _cond(self, z.shape[0])
+    if self.mode == "pretrain":
+        return self.model.pi(z, std=0.0 if eval_mode else self.cfg.model.policy_noise, cond=cond)
+    return self.planner.plan(self.model, z, head=self.head, eval_mode=eval_mode, frame=frame, cond=cond)
 
-Agent.act = act
+Agent.act_batch = act_batch
 
 def begin_episode(self: Agent):
     "Reset the planner's warm start (and nothing else: skills are resampled by the loop)."

@@ -15,6 +15,7 @@ import torch.nn as nn
 from .config import Config, from_dict
 from .nets import mlp, EnsembleMLP, orthogonal_init, adam
 from .intrinsic import Transitions, make_intrinsic
+from .agent import LoopAgent
 
 # %% auto #0
 __all__ = ['DDPG_SNAPSHOT_FORMAT', 'DDPG_SNAPSHOT_KEYS', 'DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update',
@@ -95,7 +96,7 @@ class ICMRepresentation(nn.Module):
         return fwd + bwd, {"icm_forward_error": fwd.item(), "icm_backward_error": bwd.item()}
 
 # %% ../nbs/10_ddpg.ipynb #97c7ab48
-class DDPGAgent:
+class DDPGAgent(LoopAgent):
     "URLB's DDPG agent on states, with an optional intrinsic reward and skill (the model-free baselines)."
     def __init__(self, obs_dim: int, # flat observation size
                  action_dim: int, # action size (actions in [-1, 1])
@@ -124,12 +125,7 @@ class DDPGAgent:
         self.head, self.phase = 0, 0  # one policy, no dynamics heads
         self.calls, self.updates = 0, 0  # `update` calls and the updates actually made
 
-    @property
-    def acts_randomly(self) -> bool:
-        "Naive pre-training (`explore.method=random`): a uniformly random policy; False otherwise."
-        return self.mode == "pretrain" and getattr(self.explore, "acts_randomly", False)
-
-    # -- what the training loop asks of an agent (as `euclid_nb.agent.Agent`)
+    # -- what the training loop asks of an agent (`euclid_nb.agent.LoopAgent`)
     @property
     def random_frames(self) -> int:
         "URLB: `ddpg.seed_frames` of uniform random actions at the start of every run."
@@ -171,22 +167,13 @@ def _with_skill(self: DDPGAgent, obs: torch.Tensor, skill: torch.Tensor | None =
 
 @_method
 @torch.no_grad()
-def _act(self: DDPGAgent, obs: np.ndarray, # [obs_dim] or [B, obs_dim]
-        eval_mode: bool = False, # the mean action, no noise
-        frame: int = 0, # environment frames so far (unused: URLB's noise schedule is constant on states)
-        random: bool = False, # uniform random action (seed frames)
-       ) -> np.ndarray:
-    "Action(s) in [-1, 1] for `obs`."
-    o = torch.as_tensor(np.asarray(obs, dtype=np.float32), device=self.device)
-    single = o.dim() == 1
-    if single: o = o[None]
-    if random or self.acts_randomly:
-        a = torch.rand(o.shape[0], self.action_dim, device=self.device) * 2 - 1
-    else:
-        mu = self.actor(_with_skill(self, o))
-        a = mu if eval_mode else noisy_action(mu, self.cfg.ddpg.std, clip=None)
-    a = a.clamp(-1, 1).cpu().numpy()
-    return a[0] if single else a
+def _act_batch(self: DDPGAgent, obs: torch.Tensor, # [B, obs_dim] on the agent's device
+               eval_mode: bool = False, # the mean action, no noise
+               frame: int = 0, # environment frames so far (unused: URLB's noise schedule is constant on states)
+              ) -> torch.Tensor:
+    "The actor's mean, plus URLB's fixed-std noise when training (`LoopAgent.act` wraps it)."
+    mu = self.actor(_with_skill(self, obs))
+    return mu if eval_mode else noisy_action(mu, self.cfg.ddpg.std, clip=None)
 
 @_method
 def _begin_episode(self: DDPGAgent):
