@@ -85,13 +85,15 @@ def load_zero_shot(root="results") -> pd.DataFrame:
 def plot_zero_shot(df: pd.DataFrame, # from `load_zero_shot`
                    path=None, # save the figure here (PNG)
                    title: str = ""):
-    "Heat map of the mean zero-shot return per task (rows) and head (columns); each task's top-2 heads outlined."
+    "Heat map of the mean zero-shot return per task (rows) and head (columns), coloured relative to the task's best head; top-2 outlined."
     import matplotlib; matplotlib.use("Agg")
     import matplotlib.pyplot as plt, seaborn as sns
     from matplotlib.patches import Rectangle
     m = df.groupby(["task", "head"])["return"].mean().unstack("head")
     fig, ax = plt.subplots(figsize=(1.3 * m.shape[1] + 2.5, 0.6 * m.shape[0] + 1.6))
-    sns.heatmap(m, annot=True, fmt=".0f", cmap="viridis", ax=ax, cbar_kws={"label": "zero-shot return"})
+    # colour: the return relative to the task's best head (tasks have very different scales); text: the return
+    sns.heatmap(m.div(m.max(axis=1), axis=0), annot=m, fmt=".0f", cmap="viridis", ax=ax,
+                cbar_kws={"label": "return / best head's return"})
     for i, (_, row) in enumerate(m.iterrows()):
         for j in np.argsort(-row.to_numpy())[:2]:
             ax.add_patch(Rectangle((j, i), 1, 1, fill=False, edgecolor="red", lw=2.5))
