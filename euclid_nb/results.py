@@ -110,7 +110,9 @@ def plot_final(df: pd.DataFrame, # from `load_runs`
         d = fin[fin.task == task]
         sns.barplot(d, x=by, y="final", order=order, errorbar=None, ax=ax, color="#9ecae1")
         sns.stripplot(d, x=by, y="final", order=order, ax=ax, color="k", size=5, jitter=0.1)
-        ax.set_title(f"{task} ({d.profile.iloc[0]} profile, {d.seed.nunique()} seeds)", fontsize=9)
+        n = d.groupby(by).seed.nunique()
+        seeds = f"{n.min()} seeds" if n.min() == n.max() else f"{n.min()}-{n.max()} seeds per bar"
+        ax.set_title(f"{task} ({d.profile.iloc[0]} profile, {seeds})", fontsize=9)
         ax.set_xlabel(by if xlabel is None else xlabel); ax.set_ylabel("final episode return")
         ax.tick_params(axis="x", labelsize=8, rotation=20)
     if title: fig.suptitle(title, fontsize=10)
