@@ -94,11 +94,8 @@ def main(argv=None):
             from euclid_nb.demo import run_demo
             run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, progress=not args.no_progress); return
         if args.command == "zero-shot":
-            from euclid_nb.train import open_snapshot
-            from euclid_nb.envs import TASKS, domain_of
             from euclid_nb.zero_shot import run_zero_shot
-            tasks = args.tasks.split(",") if args.tasks else [t for t in TASKS if domain_of(t) == open_snapshot(args.snapshot)["domain"]]
-            res = run_zero_shot(args.snapshot, tasks, args.out, profile=args.profile, seed=args.seed, episodes=args.episodes,
+            res = run_zero_shot(args.snapshot, args.tasks.split(",") if args.tasks else None, args.out, profile=args.profile, seed=args.seed, episodes=args.episodes,
                                 overrides=tuple(args.overrides), progress=not args.no_progress)
             for t, r in res["tasks"].items(): print(f"{t}: returns per head {r['returns']}, best head {r['best_head']}")
             print(f"done: {args.out}"); return

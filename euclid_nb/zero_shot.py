@@ -38,7 +38,7 @@ def zero_shot_returns(agent, # a fine-tuning agent built from a snapshot (`finet
 
 # %% ../nbs/13_zero_shot.ipynb #5c68a4cd
 def run_zero_shot(snapshot, # a pre-training snapshot file
-                  tasks: list[str], # downstream tasks (all of the snapshot's domain)
+                  tasks: list[str] | None, # downstream tasks of the snapshot's domain (None: all of them)
                   out, # run folder: config.json and zero_shot.json
                   profile: str = "cpu", # planner and evaluation settings
                   seed: int = 0, # evaluation seed
@@ -49,6 +49,7 @@ def run_zero_shot(snapshot, # a pre-training snapshot file
     "Measure every head's zero-shot return on every task; returns (and writes) the `zero_shot.json` contents."
     if episodes < 1: raise ValueError(f"episodes must be >= 1, got {episodes}")
     snap = open_snapshot(snapshot)
+    tasks = list(tasks or [t for t in TASKS if domain_of(t) == snap["domain"]])
     for t in tasks:
         if t not in TASKS: raise ValueError(f"unknown task {t!r}; valid tasks: {', '.join(TASKS)}")
         if domain_of(t) != snap["domain"]: raise ValueError(f"task {t} is not in the snapshot's domain {snap['domain']}")
