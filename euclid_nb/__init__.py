@@ -9,6 +9,7 @@ Modules:
 - `euclid_nb.envs`: The URLB task suite (walker, quadruped, jaco) and EUCLID's humanoid extension, as `dm_env` environments with flat float32 observations, actions in $[-1, 1]$ and EUCLID's action repeat.
 - `euclid_nb.multihead`: EUCLID's multi-choice dynamics model: one shared backbone, H prediction heads evaluated in one batched matmul, and a head per sample so that a batch mixing pre-training phases trains each head on its own phase's data.
 - `euclid_nb.results`: The run store: every run folder under `results/` (its `config.json` and `eval.csv`) as one table, summaries with their budgets, normalized scores, and the plots that `figures/` is rendered from.
+- `euclid_nb.rundir`: One process owns a run folder; every file in it is written whole or not at all; a run killed at any moment resumes with the same command, or starts again cleanly when nothing durable was written yet.
 - `euclid_nb.told`: TD-MPC's task-oriented latent dynamics model with EUCLID's multi-head dynamics: encoder, latent dynamics, reward, twin Q and policy; the TOLD loss over a sub-trajectory, the target network and the DDPG-style policy update.
 - `euclid_nb.train`: TD-MPC from scratch, EUCLID's reward-free pre-training and its fine-tuning with zero-shot head selection: one loop, with evaluation, logs, snapshots, checkpoints and exact resume.
 - `euclid_nb.zero_shot`: Each prediction head's zero-shot return on each downstream task of its domain (the paper's RQ4(a), Fig. 6a), with the CLI command `euclid zero-shot` and the heat map that `figures/` shows."""

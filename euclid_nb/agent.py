@@ -224,6 +224,8 @@ Agent.state_dict, Agent.load_state_dict = agent_state, load_agent_state
 import json, os, pickle, zipfile
 from pathlib import Path
 from .config import from_dict
+from .envs import DOMAINS
+from .rundir import unpickling_refusal
 
 SNAPSHOT_FORMAT = "euclid_nb.snapshot/1"
 SNAPSHOT_KEYS = {"format", "config", "frames", "obs_dim", "action_dim", "domain", "num_phases", "model", "policies", "explore"}
@@ -262,8 +264,7 @@ def load_snapshot(path, # a file written by `save_snapshot`
     if not zipfile.is_zipfile(path): raise SnapshotError(f"{path}: not a readable torch snapshot (not a torch archive)")
     try: snap = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as e:
-        why = next((l.strip() for l in str(e).splitlines() if "Unsupported global" in l), str(e).splitlines()[0])
-        raise SnapshotError(f"{path}: refused, it holds objects other than tensors and plain values ({why})") from None
+        raise SnapshotError(f"{path}: refused, it holds objects other than tensors and plain values ({unpickling_refusal(e)})") from None
     except Exception as e:
         raise SnapshotError(f"{path}: not a readable torch snapshot ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''})") from None
     if not isinstance(snap, dict) or snap.get("format") != SNAPSHOT_FORMAT:
@@ -272,6 +273,11 @@ def load_snapshot(path, # a file written by `save_snapshot`
         raise SnapshotError(f"{path}: missing keys {sorted(SNAPSHOT_KEYS - set(snap))}, unknown keys {sorted(set(snap) - SNAPSHOT_KEYS)}")
     try: snap["config"] = from_dict(json.loads(snap["config"]))
     except Exception as e: raise SnapshotError(f"{path}: its config is invalid ({e})") from None
+    for k in ("frames", "obs_dim", "action_dim", "num_phases"):
+        v = snap[k]
+        if not isinstance(v, int) or isinstance(v, bool) or v < (0 if k == "frames" else 1):
+            raise SnapshotError(f"{path}: {k} must be {'an int >= 0' if k == 'frames' else 'a positive int'}, got {v!r}")
+    if snap["domain"] not in DOMAINS: raise SnapshotError(f"{path}: domain must be one of {DOMAINS}, got {snap['domain']!r}")
     ref = Agent(snap["obs_dim"], snap["action_dim"], snap["config"], mode="pretrain", domain=snap["domain"])
     _check_shapes(ref.model, snap["model"], f"{path}: model")
     if not (isinstance(snap["policies"], list) and len(snap["policies"]) == snap["num_phases"] >= 1):

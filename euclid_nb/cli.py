@@ -6,7 +6,7 @@ Docs: https://euclid-nb.github.io/euclid_nb/cli.html.md"""
 
 # %% ../nbs/14_cli.ipynb #3b7e562d
 from __future__ import annotations
-import argparse, json, sys
+import argparse, json, math, sys
 from pathlib import Path
 from .config import ConfigError, make_config, override, PROFILES, EXPLORE_METHODS
 
@@ -14,10 +14,22 @@ from .config import ConfigError, make_config, override, PROFILES, EXPLORE_METHOD
 __all__ = ['parser', 'build_config', 'main']
 
 # %% ../nbs/14_cli.ipynb #b970ba1a
+def _positive_int(s: str) -> int:
+    try: v = int(s.replace("_", ""))
+    except ValueError: raise argparse.ArgumentTypeError(f"must be an int > 0, got {s!r}") from None
+    if v <= 0: raise argparse.ArgumentTypeError(f"must be an int > 0, got {s!r}")
+    return v
+
+def _positive_float(s: str) -> float:
+    try: v = float(s)
+    except ValueError: raise argparse.ArgumentTypeError(f"must be a number > 0, got {s!r}") from None
+    if not (math.isfinite(v) and v > 0): raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {s!r}")
+    return v
+
 def _common(p: argparse.ArgumentParser, frames_help: str):
     p.add_argument("--profile", default="cpu", help=f"one of {', '.join(PROFILES)} (default cpu)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--frames", type=int, default=None, help=frames_help)
+    p.add_argument("--frames", type=_positive_int, default=None, help=frames_help)
     p.add_argument("--out", required=True, help="run folder (created; an existing one is resumed)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="config override, e.g. planner.iterations=4 (repeatable)")
@@ -43,65 +55,82 @@ def parser() -> argparse.ArgumentParser:
     z = sub.add_parser("zero-shot", help="each head's zero-shot return on tasks of a snapshot's domain (RQ4a)")
     z.add_argument("--snapshot", required=True)
     z.add_argument("--tasks", default=None, help="comma-separated tasks (default: all tasks of the snapshot's domain)")
-    z.add_argument("--episodes", type=int, default=5, help="evaluation episodes per head and task")
+    z.add_argument("--episodes", type=_positive_int, default=5, help="evaluation episodes per head and task")
     z.add_argument("--profile", default="cpu", help=f"planner and evaluation settings: one of {', '.join(PROFILES)}")
     z.add_argument("--seed", type=int, default=0)
     z.add_argument("--out", required=True, help="run folder (zero_shot.json; an existing one is resumed)")
     z.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     z.add_argument("--no-progress", action="store_true")
     d = sub.add_parser("demo", help="the README's main job: a small EUCLID vs TD-MPC comparison on walker (CPU, ~20 min)")
-    d.add_argument("--out", default="results/demo")
-    d.add_argument("--seeds", type=int, default=1)
+    d.add_argument("--out", default="runs/demo", help="where the demo's runs and figure go (default runs/demo)")
+    d.add_argument("--seeds", type=_positive_int, default=1, help="seeds 0..N-1 (default 1)")
+    d.add_argument("--profile", default="cpu", help=f"network and planner sizes: one of {', '.join(PROFILES)} (default cpu)")
     d.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     d.add_argument("--no-progress", action="store_true")
     b = sub.add_parser("bench", help="print throughput figures")
     b.add_argument("what", nargs="?", default="all", choices=["envs", "models", "all"])
     b.add_argument("--profiles", default="smoke,cpu,paper")
-    b.add_argument("--seconds", type=float, default=3.0)
+    b.add_argument("--seconds", type=_positive_float, default=3.0)
     return ap
 
 # %% ../nbs/14_cli.ipynb #be7625ea
+_FLAGS = {"seed": "--seed", "task": "--task", "domain": "--domain", "method": "--agent", "profile": "--profile"}
+
+def _check_overrides(overrides):
+    "The run's identity (seed, task, domain, method, profile) has one way in: its flag, never `--set`."
+    for a in overrides:
+        key = a.split("=", 1)[0].strip()
+        if key in _FLAGS: raise ConfigError(f"--set {a}: {key} is set with {_FLAGS[key]}, not with --set")
+
 def build_config(args) -> tuple:
     "The run's `Config` and mode from parsed `args`."
     from euclid_nb.envs import TASKS, DOMAINS
+    _check_overrides(args.overrides)
     if args.command in ("train", "finetune") and args.task not in TASKS:
         raise ValueError(f"unknown task {args.task!r}; valid tasks: {', '.join(TASKS)}")
     if args.command == "pretrain" and args.domain not in DOMAINS:
         raise ValueError(f"unknown domain {args.domain!r}; valid domains: {', '.join(DOMAINS)}")
+    frames = [] if args.frames is None else [f"{'pretrain.pretrain' if args.command == 'pretrain' else 'train.train'}_frames={args.frames}"]
     if args.command == "train":
-        cfg = make_config(args.profile, *args.overrides, method=args.agent, task=args.task, seed=args.seed)
-        if args.frames: cfg = cfg.override(f"train.train_frames={args.frames}")
-        return cfg, "scratch"
+        return make_config(args.profile, *args.overrides, *frames, method=args.agent, task=args.task, seed=args.seed), "scratch"
     if args.command == "pretrain":
-        cfg = make_config(args.profile, f"explore.method={args.explore}", *args.overrides, method=args.agent,
-                          domain=args.domain, seed=args.seed)
-        if args.frames: cfg = cfg.override(f"pretrain.pretrain_frames={args.frames}")
-        return cfg, "pretrain"
+        return make_config(args.profile, f"explore.method={args.explore}", *args.overrides, *frames, method=args.agent,
+                           domain=args.domain, seed=args.seed), "pretrain"
     from euclid_nb.train import open_snapshot, finetune_config
     # the architecture, the exploration module it carries and the env settings are the snapshot's
-    cfg = finetune_config(open_snapshot(args.snapshot), args.profile, args.task, args.seed, tuple(args.overrides))
-    if args.frames: cfg = cfg.override(f"train.train_frames={args.frames}")
-    return cfg, "finetune"
+    return finetune_config(open_snapshot(args.snapshot), args.profile, args.task, args.seed, (*args.overrides, *frames)), "finetune"
+
+def _command(args):
+    if args.command == "bench":
+        from euclid_nb.bench import run_bench
+        run_bench(args.what, profiles=args.profiles.split(","), seconds=args.seconds); return
+    if args.command == "demo":
+        from euclid_nb.demo import run_demo
+        _check_overrides(args.overrides)
+        run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, profile=args.profile, progress=not args.no_progress); return
+    if args.command == "zero-shot":
+        from euclid_nb.zero_shot import run_zero_shot
+        _check_overrides(args.overrides)
+        res = run_zero_shot(args.snapshot, args.tasks.split(",") if args.tasks else None, args.out, profile=args.profile,
+                            seed=args.seed, episodes=args.episodes, overrides=tuple(args.overrides), progress=not args.no_progress)
+        for t, r in res["tasks"].items(): print(f"{t}: returns per head {r['returns']}, best head {r['best_head']}")
+        print(f"done: {args.out}"); return
+    cfg, mode = build_config(args)
+    from euclid_nb.train import run
+    out = run(cfg, args.out, mode=mode, snapshot=getattr(args, "snapshot", None), progress=not args.no_progress)
+    print(f"done: {out}")
 
 def main(argv=None):
-    "Entry point of the `euclid` command."
+    "Entry point of the `euclid` command: exit 0 done, 2 bad input, 1 a failure such as a full disk, 130/143 interrupted."
+    from euclid_nb.rundir import RunError, handle_sigterm, Terminated
     args = parser().parse_args(argv)
-    try:
-        if args.command == "bench":
-            from euclid_nb.bench import run_bench
-            run_bench(args.what, profiles=args.profiles.split(","), seconds=args.seconds); return
-        if args.command == "demo":
-            from euclid_nb.demo import run_demo
-            run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, progress=not args.no_progress); return
-        if args.command == "zero-shot":
-            from euclid_nb.zero_shot import run_zero_shot
-            res = run_zero_shot(args.snapshot, args.tasks.split(",") if args.tasks else None, args.out, profile=args.profile, seed=args.seed, episodes=args.episodes,
-                                overrides=tuple(args.overrides), progress=not args.no_progress)
-            for t, r in res["tasks"].items(): print(f"{t}: returns per head {r['returns']}, best head {r['best_head']}")
-            print(f"done: {args.out}"); return
-        cfg, mode = build_config(args)
-        from euclid_nb.train import run
-        out = run(cfg, args.out, mode=mode, snapshot=getattr(args, "snapshot", None), progress=not args.no_progress)
-        print(f"done: {out}")
+    handle_sigterm()
+    try: _command(args)
+    except RunError as e:
+        print(f"euclid: {'error: ' if e.code in (1, 2) else ''}{e}", file=sys.stderr); sys.exit(e.code)
     except (ConfigError, ValueError) as e:
         print(f"euclid: error: {e}", file=sys.stderr); sys.exit(2)
+    except KeyboardInterrupt as e:  # before a run's loop started (its loop says more)
+        print("euclid: " + ("terminated" if isinstance(e, Terminated) else "interrupted") + "; rerun the same command to resume",
+              file=sys.stderr)
+        sys.exit(143 if isinstance(e, Terminated) else 130)

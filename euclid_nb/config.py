@@ -6,7 +6,7 @@ Docs: https://euclid-nb.github.io/euclid_nb/config.html.md"""
 
 # %% ../nbs/00_config.ipynb #bacf08d9
 from __future__ import annotations
-import dataclasses, json, os, random, typing
+import dataclasses, json, math, os, random, typing
 from dataclasses import dataclass, field, fields, asdict, is_dataclass
 from pathlib import Path
 import numpy as np
@@ -201,6 +201,11 @@ def validate(cfg: Config) -> Config:
     _check(cfg.explore.method in EXPLORE_METHODS, "explore.method", f"{cfg.explore.method!r} is not one of {EXPLORE_METHODS}")
     _check(cfg.profile in PROFILES or cfg.profile == "custom", "profile", f"{cfg.profile!r} is not one of {tuple(PROFILES)}")
     _check(isinstance(cfg.seed, int) and cfg.seed >= 0, "seed", f"must be an int >= 0, got {cfg.seed!r}")
+    for f in fields(cfg):  # inf and nan are never a setting
+        sec = getattr(cfg, f.name)
+        for g in fields(sec) if is_dataclass(sec) else ():
+            v = getattr(sec, g.name)
+            _check(not isinstance(v, float) or math.isfinite(v), f"{f.name}.{g.name}", f"must be a finite number, got {v!r}")
     for table, test, what in ((_POSITIVE_INT, lambda v: isinstance(v, int) and not isinstance(v, bool) and v > 0, "an int > 0"),
                               (_NONNEG_INT, lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 0, "an int >= 0"),
                               (_UNIT, lambda v: isinstance(v, (int, float)) and 0 <= v <= 1, "a number in [0, 1]"),
@@ -342,6 +347,11 @@ def resolve_device(device: str = "auto") -> str:
     "`auto` becomes `cuda` when a GPU is visible, else `cpu`."
     import torch
     if device == "auto": return "cuda" if torch.cuda.is_available() else "cpu"
+    if device.startswith("cuda"):
+        n = torch.cuda.device_count() if torch.cuda.is_available() else 0
+        idx = int(device.split(":")[1]) if ":" in device else 0
+        if idx >= n: raise ConfigError(f"train.device={device}: {'no CUDA GPU is' if n == 0 else f'only {n} CUDA GPU(s) are'} "
+                                       f"visible to torch; use train.device=cpu (or auto)")
     return device
 
 def set_seed(seed: int):

@@ -16,6 +16,8 @@ from .config import Config, from_dict
 from .nets import mlp, EnsembleMLP, orthogonal_init, adam
 from .intrinsic import Transitions, make_intrinsic
 from .agent import LoopAgent
+from .envs import DOMAINS
+from .rundir import unpickling_refusal
 
 # %% auto #0
 __all__ = ['DDPG_SNAPSHOT_FORMAT', 'DDPG_SNAPSHOT_KEYS', 'DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update',
@@ -355,7 +357,7 @@ def validate_ddpg_snapshot(snap: dict, # e.g. from `torch.load(path, weights_onl
     for k in ("frames", "obs_dim", "action_dim", "skill_dim"):
         if not isinstance(snap[k], int) or isinstance(snap[k], bool) or snap[k] < (1 if k in ("obs_dim", "action_dim") else 0):
             raise DDPGSnapshotError(f"{where}: {k} must be a non-negative int (dims positive), got {snap[k]!r}")
-    if not isinstance(snap["domain"], str): raise DDPGSnapshotError(f"{where}: domain must be a str, got {snap['domain']!r}")
+    if snap["domain"] not in DOMAINS: raise DDPGSnapshotError(f"{where}: domain must be one of {DOMAINS}, got {snap['domain']!r}")
     ref = DDPGAgent(snap["obs_dim"], snap["action_dim"], snap["config"], mode="pretrain", domain=snap["domain"])
     if snap["skill_dim"] != ref.skill_dim:
         raise DDPGSnapshotError(f"{where}: skill_dim {snap['skill_dim']} but its config's explore.method "
@@ -383,7 +385,7 @@ def load_ddpg_snapshot(path) -> dict:
     if not zipfile.is_zipfile(path): raise DDPGSnapshotError(f"{path}: not a readable torch snapshot (not a torch.save archive)")
     try: snap = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as e:
-        raise DDPGSnapshotError(f"{path}: refused, it holds objects other than tensors and plain values ({str(e).splitlines()[0]})") from None
+        raise DDPGSnapshotError(f"{path}: refused, it holds objects other than tensors and plain values ({unpickling_refusal(e)})") from None
     except Exception as e:
         raise DDPGSnapshotError(f"{path}: not a readable torch snapshot ({type(e).__name__})") from None
     return validate_ddpg_snapshot(snap, where=str(path))

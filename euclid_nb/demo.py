@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from .config import make_config
 from .train import run
+from .rundir import finished
 from .results import load_runs, summarize, plot_curves
 
 # %% auto #0
@@ -20,30 +21,35 @@ DEMO_TASK = "walker_stand"
 DEMO_PRETRAIN_FRAMES = 8_000  # environment frames of reward-free pre-training: 4 phases of 2k (the paper: 2M)
 DEMO_FINETUNE_FRAMES = 8_000  # fine-tuning frames, 4k of them the head-selection episodes; also TD-MPC from scratch (the paper: 100k)
 
-def run_demo(out="results/demo", # where the three runs per seed go
+def run_demo(out="runs/demo", # where the three runs per seed go
              seeds: int = 1, # seeds 0..seeds-1
              overrides=(), # extra `section.key=value` overrides for every run
-             figure="figures/demo_walker_stand.png",
+             figure=None, # the figure's path (default: `out/demo_walker_stand.png`)
              progress: bool = True,
              pretrain_frames: int = DEMO_PRETRAIN_FRAMES, finetune_frames: int = DEMO_FINETUNE_FRAMES,
              profile: str = "cpu"):
     "Pre-train, fine-tune and train from scratch; print the comparison and save the figure."
-    out = Path(out)
-    n_heads = make_config(profile).model.num_heads
+    if seeds < 1: raise ValueError(f"seeds must be >= 1, got {seeds}")
+    out = Path(out); figure = Path(figure) if figure else out / f"demo_{DEMO_TASK}.png"
+    n_heads = make_config(profile, *overrides).model.num_heads
     pt = pretrain_frames - pretrain_frames % n_heads
-    for seed in range(seeds):
+    dirs = [(out / f"pretrain_walker_s{s}", out / f"finetune_{DEMO_TASK}_s{s}", out / f"scratch_{DEMO_TASK}_s{s}") for s in range(seeds)]
+    done = all(finished(d) for ds in dirs for d in ds) and figure.exists()
+    if done: print(f"the demo is already done ({out}); its figure is {figure}")
+    for seed, (pdir, fdir, sdir) in enumerate(dirs):
+        if done: break
         pcfg = make_config(profile, f"pretrain.pretrain_frames={pt}", f"pretrain.snapshot_frames={pt}", *overrides,
                            method="euclid", domain="walker", seed=seed)
-        pdir = run(pcfg, out / f"pretrain_walker_s{seed}", mode="pretrain", progress=progress)
+        run(pcfg, pdir, mode="pretrain", progress=progress)
         fcfg = make_config(profile, f"train.train_frames={finetune_frames}", *overrides, method="euclid", task=DEMO_TASK, seed=seed)
-        run(fcfg, out / f"finetune_{DEMO_TASK}_s{seed}", mode="finetune", snapshot=pdir / f"snapshot_{pt}.pt", progress=progress)
+        run(fcfg, fdir, mode="finetune", snapshot=pdir / f"snapshot_{pt}.pt", progress=progress)
         scfg = make_config(profile, f"train.train_frames={finetune_frames}", *overrides, method="tdmpc", task=DEMO_TASK, seed=seed)
-        run(scfg, out / f"scratch_{DEMO_TASK}_s{seed}", mode="scratch", progress=progress)
+        run(scfg, sdir, mode="scratch", progress=progress)
     df = load_runs(out)
     table = summarize(df)
     print(f"\n{DEMO_TASK}: {profile} profile, {pt} pre-training frames, {finetune_frames} fine-tuning frames, {seeds} seed(s)")
     print(table.to_string(index=False))
-    plot_curves(df, [DEMO_TASK], path=figure,
-                title=f"demo: EUCLID ({pt} PT frames) vs TD-MPC from scratch, {profile} profile")
-    print(f"figure: {figure}")
+    if not done:
+        plot_curves(df, [DEMO_TASK], path=figure, title=f"demo: EUCLID ({pt} PT frames) vs TD-MPC from scratch, {profile} profile")
+        print(f"figure: {figure}")
     return table

@@ -7,7 +7,7 @@ Docs: https://euclid-nb.github.io/euclid_nb/train.html.md"""
 
 # %% ../nbs/11_train.ipynb #b9b5d38c
 from __future__ import annotations
-import csv, json, os, random, time
+import json, random, sys, time
 from dataclasses import dataclass, asdict
 from pathlib import Path
 import numpy as np
@@ -18,55 +18,12 @@ from .envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from .buffer import ReplayBuffer
 from .agent import Agent, save_snapshot, load_snapshot, finetune_agent, select_head, phase_at, SNAPSHOT_FORMAT, SnapshotError
 from .ddpg import DDPGAgent, save_ddpg_snapshot, load_ddpg_snapshot, finetune_ddpg_agent, DDPG_SNAPSHOT_FORMAT
+from .rundir import (RunError, RunInterrupted, Terminated, CSVLog, atomic_write, check_out_dir, open_run_dir,
+                              prepare_run_dir, snapshot_ref, remove_stale_tmp, save_checkpoint, load_checkpoint, mark_done, finished)
 
 # %% auto #0
-__all__ = ['AGENTS', 'SNAPSHOT_IO', 'CSVLog', 'prepare_run_dir', 'rng_state', 'set_rng_state', 'save_checkpoint',
-           'load_checkpoint', 'evaluate', 'LoopState', 'snapshot_io', 'open_snapshot', 'finetune_config',
-           'action_repeat', 'run']
-
-# %% ../nbs/11_train.ipynb #a4c2bb7a
-class CSVLog:
-    "Append-only CSV whose header grows when new columns appear (rewriting the file once)."
-    def __init__(self, path):
-        self.path = Path(path)
-        self.fields = next(csv.reader(open(self.path)), []) if self.path.exists() and self.path.stat().st_size else []
-
-    def rows(self) -> list[dict]:
-        "All rows so far."
-        if not self.path.exists(): return []
-        with open(self.path) as f: return list(csv.DictReader(f))
-
-    def append(self, row: dict):
-        "Append `row`, widening the header if it has new keys."
-        new = [k for k in row if k not in self.fields]
-        if new:
-            old = self.rows(); self.fields += new
-            with open(self.path, "w", newline="") as f:
-                w = csv.DictWriter(f, self.fields); w.writeheader(); w.writerows(old)
-        with open(self.path, "a", newline="") as f:
-            csv.DictWriter(f, self.fields).writerow(row)
-
-    def truncate(self, n: int):
-        "Keep only the first `n` rows (used on resume: rows after the checkpoint are redone)."
-        rows = self.rows()
-        if len(rows) <= n: return  # nothing to drop (and no empty file for a log that was never written)
-        rows = rows[:n]
-        with open(self.path, "w", newline="") as f:
-            w = csv.DictWriter(f, self.fields); w.writeheader(); w.writerows(rows)
-
-# %% ../nbs/11_train.ipynb #b1c96307
-def prepare_run_dir(out, cfg: Config, extra: dict | None = None) -> Path:
-    "Create `out` and write `config.json`; refuse a folder that holds a different run."
-    out = Path(out); out.mkdir(parents=True, exist_ok=True)
-    d = {**cfg.to_dict(), **(extra or {})}
-    f = out / "config.json"
-    if f.exists():
-        old = json.loads(f.read_text())
-        if old != json.loads(json.dumps(d)):
-            diff = sorted(k for k in set(old) | set(d) if old.get(k) != json.loads(json.dumps(d)).get(k))
-            raise ConfigError(f"{out} holds a different run (config differs in {diff}); use a new --out folder")
-    else: f.write_text(json.dumps(d, indent=2))
-    return out
+__all__ = ['AGENTS', 'SNAPSHOT_IO', 'rng_state', 'set_rng_state', 'evaluate', 'LoopState', 'snapshot_io', 'open_snapshot',
+           'finetune_config', 'action_repeat', 'run']
 
 # %% ../nbs/11_train.ipynb #a2c0736f
 def rng_state() -> dict:
@@ -89,16 +46,6 @@ def set_rng_state(st: dict):
     torch.set_rng_state(st["torch"])
     if "cuda" in st and torch.cuda.is_available(): torch.cuda.set_rng_state_all(st["cuda"])
 
-def save_checkpoint(path, obj: dict):
-    "Atomic `torch.save` (a kill mid-write never leaves a broken checkpoint)."
-    path = Path(path); tmp = path.with_suffix(".tmp")
-    torch.save(obj, tmp); os.replace(tmp, path)
-
-def load_checkpoint(path) -> dict:
-    "Load a checkpoint written by `save_checkpoint` (tensors and plain values only)."
-    try: return torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as e:
-        raise RuntimeError(f"{path}: unreadable checkpoint ({type(e).__name__}); delete it to restart the run") from None
 
 # %% ../nbs/11_train.ipynb #398c7dac
 def _episode_seed(seed: int, episode: int, salt: int = 0) -> int:
@@ -171,6 +118,33 @@ def action_repeat(cfg: Config) -> int | None:
     "`env.action_repeat`, where 0 means the method's default: URLB's DDPG 1, EUCLID/TD-MPC per domain (None)."
     return cfg.env.action_repeat or (1 if cfg.method == "ddpg" else None)
 
+# %% ../nbs/11_train.ipynb #c0ffee11
+def _checkpoint_note(ckpt: Path, frame: int) -> str:
+    return (f"the last checkpoint (frame {frame}) is intact" if ckpt.exists()
+            else "there is no checkpoint yet, so the rerun starts again from frame 0")
+
+def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog):
+    "Loop state and head-selection state from `out`'s checkpoint; logs put back as they were then."
+    ckpt = out / "checkpoint.pt"
+    if not ckpt.exists():  # killed before its first checkpoint: nothing durable, start again cleanly
+        for f in (evals.path, trains.path, out / "head_selection.json"): f.unlink(missing_ok=True)
+        evals.restore(""); trains.restore("")
+        return LoopState(), {"returns": [], "chosen": None}
+    c = load_checkpoint(ckpt)
+    try:
+        agent.load_state_dict(c["agent"]); buffer.load_state_dict(c["buffer"]); set_rng_state(c["rng"])
+        st, heads = LoopState(**c["loop"]), json.loads(c["heads"])
+    except (KeyError, TypeError, ValueError, RuntimeError) as e:
+        raise RunError(f"{ckpt} does not fit this run ({type(e).__name__}); delete it and rerun the same command to "
+                       f"start again from frame 0") from None
+    if "logs" in c: evals.restore(c["logs"]["eval.csv"]); trains.restore(c["logs"]["train.csv"])
+    else:  # checkpoints written before the logs travelled with them
+        for log, n in ((evals, st.eval_rows), (trains, st.train_rows)):
+            if len(log.rows()) < n: raise RunError(f"{log.path} has {len(log.rows())} rows, its checkpoint expects {n}: "
+                                                   f"the log was damaged; delete {ckpt} to start again from frame 0")
+            log.truncate(n)
+    return st, heads
+
 def run(cfg: Config, # the full config (method, task or domain, seed)
         out, # run folder
         mode: str = "scratch", # scratch | pretrain | finetune
@@ -180,6 +154,8 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
        ) -> Path:
     "Train as `mode` says, writing logs and checkpoints into `out`; resumes if `out` has a checkpoint."
     if mode not in ("scratch", "pretrain", "finetune"): raise ValueError(f"mode must be scratch, pretrain or finetune, got {mode!r}")
+    out = check_out_dir(out)
+    # -- everything that can refuse the run comes first: a refused run leaves no file behind
     if cfg.train.threads: torch.set_num_threads(cfg.train.threads)
     device = resolve_device(cfg.train.device)
     save_snap, _, finetune = snapshot_io(cfg.method)
@@ -187,9 +163,10 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
     if mode == "finetune":
         if snapshot is None: raise ValueError("fine-tuning needs a snapshot")
         snap = open_snapshot(snapshot)
+    if mode == "pretrain" and cfg.domain not in PRETRAIN_TASKS:
+        raise ConfigError(f"domain: {cfg.domain!r} is not one of {tuple(PRETRAIN_TASKS)}")
     task = PRETRAIN_TASKS[cfg.domain] if mode == "pretrain" else cfg.task
     if task not in TASKS: raise ValueError(f"unknown task {task!r}; valid tasks: {', '.join(TASKS)}")
-    out = prepare_run_dir(out, cfg, {"mode": mode, **({"snapshot": str(Path(snapshot).resolve())} if snapshot else {})})
     set_seed(cfg.seed)
     repeat = action_repeat(cfg)
     env = make_env(task, seed=cfg.seed, action_repeat=repeat, reward_free=(mode == "pretrain"))
@@ -203,29 +180,39 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
                              f"task {task} has ({obs_dim}, {action_dim})")
         agent = finetune(snap, cfg, device=device)
     else: agent = AGENTS[cfg.method](obs_dim, action_dim, cfg, mode=mode, domain=domain, device=device)
+    steps_per_ep = _steps_per_episode(env, cfg)
+    if agent.update_horizon >= steps_per_ep:
+        key = "ddpg.nstep" if cfg.method == "ddpg" else "model.horizon"
+        raise ConfigError(f"{key}={agent.update_horizon}: an update samples {agent.update_horizon} consecutive steps, "
+                          f"and a {task} episode has only {steps_per_ep} agent steps; use a shorter one")
     extras = {"skill": agent.skill_dim} if agent.skill_dim else None
     buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=extras)
-    evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
-    st = LoopState()
-    heads = {"returns": [], "chosen": None}
-    ckpt = out / "checkpoint.pt"
-    if not ckpt.exists() and (evals.rows() or trains.rows()):
-        raise ValueError(f"{out} has logs but no checkpoint.pt, so it cannot be resumed; use a new --out folder")
-    if ckpt.exists():
-        c = load_checkpoint(ckpt)
-        agent.load_state_dict(c["agent"]); buffer.load_state_dict(c["buffer"]); set_rng_state(c["rng"])
-        st = LoopState(**c["loop"]); heads = json.loads(c["heads"])
-        evals.truncate(st.eval_rows); trains.truncate(st.train_rows)
+    extra = {"mode": mode, **({"snapshot": snapshot_ref(snapshot, out)} if snapshot else {})}
+    with open_run_dir(out):
+        prepare_run_dir(out, cfg, extra)
+        done = finished(out)
+        if done:
+            if progress: print(f"{out}: already finished ({done['frames']} frames); nothing to do", file=sys.stderr)
+            return out
+        remove_stale_tmp(out)
+        evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
+        st, heads = _resume(out, agent, buffer, evals, trains)
+        return _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env, eval_envs, task, domain,
+                     steps_per_ep, evals, trains, st, heads, save_snap, device)
 
+def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env, eval_envs, task, domain, steps_per_ep,
+          evals, trains, st, heads, save_snap, device) -> Path:
+    "The episodes of `run`, from the state `st` on; Ctrl-C, SIGTERM and a full disk end it with a `RunError`."
+    ckpt = out / "checkpoint.pt"
     def checkpoint():
         save_checkpoint(ckpt, {"agent": agent.state_dict(), "buffer": buffer.state_dict(), "rng": rng_state(),
-                               "loop": asdict(st), "heads": json.dumps(heads)})
+                               "loop": asdict(st), "heads": json.dumps(heads),
+                               "logs": {"eval.csv": evals.text(), "train.csv": trains.text()}})
 
     budget = _budget(cfg, mode)
     n_heads = len(agent.snapshot_policies) if agent.selects_head else 0
-    snaps_due = [f for f in cfg.pretrain.snapshot_frames if f <= budget] if mode == "pretrain" else []
-    if mode == "pretrain" and budget not in snaps_due: snaps_due.append(budget)  # always keep the final model
-    steps_per_ep = _steps_per_episode(env, cfg)
+    snaps_due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= budget} | {budget}) if mode == "pretrain" else []
+    snaps_due = [f for f in snaps_due if f > st.frame]  # those passed were written before the checkpoint
     bar = tqdm(total=budget, initial=min(st.frame, budget), unit="frame", disable=not progress,
                desc=f"{cfg.method} {mode} {task} s{cfg.seed}", dynamic_ncols=True)
     t0, last_ckpt = time.time() - st.wall_s, st.frame
@@ -246,57 +233,70 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
             st.updates += 1; n_upd += 1
             for k, v in m.items(): metrics_sum[k] = metrics_sum.get(k, 0.0) + float(v)
 
-    while st.frame < budget:
-        head_known = not agent.selects_head or heads["chosen"] is not None
-        if mode != "pretrain" and st.frame >= st.next_eval and head_known: do_eval()
-        # -- one episode
-        env.reseed(_episode_seed(cfg.seed, st.episode)); ts = env.reset()
-        agent.begin_episode(); buffer.start_episode(ts.observation)
-        tag = phase_at(cfg, st.frame) if mode == "pretrain" else 0
-        if mode == "pretrain": agent.begin_phase(tag)
-        selecting = agent.selects_head and len(heads["returns"]) < n_heads
-        if selecting: agent.use_head(len(heads["returns"]))
-        ep_return, ep_task_reward, ep_t0, ep_f0 = 0.0, 0.0, time.time(), st.frame
-        metrics_sum, n_upd = {}, 0
-        for step in range(steps_per_ep):
-            if agent.explore is not None and agent.skill_dim and mode == "pretrain" and step % cfg.explore.skill_every_steps == 0:
-                agent.skill = agent.explore.sample_skill(1)[0].to(device)
-            a = agent.act(ts.observation, eval_mode=selecting, frame=st.frame, random=st.frame < agent.random_frames)
-            ts = env.step(a)
-            r = float(ts.reward or 0.0); ep_return += r
-            ep_task_reward += float(getattr(env, "last_task_reward", 0.0) or 0.0)
-            kw = {"skill": agent.skill.cpu().numpy()} if agent.skill_dim else {}
-            buffer.add(a, r, ts.observation, tag=tag, **kw)
-            st.frame += env.action_repeat; bar.update(env.action_repeat)
-            if (st.frame >= agent.learning_starts and head_known and buffer.can_sample(agent.update_horizon)
-                    and step % cfg.train.update_every_steps == 0):
-                burst = agent.seed_burst and not st.seeding_done
-                st.seeding_done = True
-                do_updates(max(1, st.frame // env.action_repeat) if burst else 1)  # TD-MPC: one per seed step
-            if ts.last() or st.frame >= budget: break
-        # -- end of episode
-        if selecting:
-            heads["returns"].append(ep_return)
-            if len(heads["returns"]) == n_heads:
-                heads["chosen"] = select_head(heads["returns"]); agent.use_head(heads["chosen"])
-                (out / "head_selection.json").write_text(json.dumps(
-                    {"zero_shot_returns": heads["returns"], "chosen_head": heads["chosen"],
-                     "frames": st.frame, "snapshot": str(snapshot)}, indent=2))
-        fps = (st.frame - ep_f0) / max(time.time() - ep_t0, 1e-9)
-        row = {"frame": st.frame, "episode": st.episode, "episode_return": round(ep_return, 3), "fps": round(fps, 1),
-               "updates": st.updates, "head": agent.head}
-        if mode == "pretrain": row.update(phase=tag, task_reward=round(ep_task_reward, 3))
-        row.update({k: round(v / max(n_upd, 1), 5) for k, v in metrics_sum.items()})
-        trains.append(row); st.train_rows += 1; st.episode += 1
-        bar.set_postfix(ret=f"{ep_return:.1f}", fps=f"{fps:.0f}")
-        for f in [f for f in snaps_due if f <= st.frame]:
-            save_snap(agent, out / f"snapshot_{f}.pt", frames=st.frame, domain=domain); snaps_due.remove(f)
-        st.wall_s = time.time() - t0
-        if st.frame - last_ckpt >= cfg.train.checkpoint_every_frames or st.frame >= budget:
-            checkpoint(); last_ckpt = st.frame
-            if stop_at_frame is not None and st.frame >= stop_at_frame and st.frame < budget:
-                bar.close(); return out
-    if mode != "pretrain" and (not st.eval_rows or int(float(evals.rows()[-1]["frame"])) < st.frame):
-        do_eval(); checkpoint()
+    try:
+        while st.frame < budget:
+            head_known = not agent.selects_head or heads["chosen"] is not None
+            if mode != "pretrain" and st.frame >= st.next_eval and head_known: do_eval()
+            # -- one episode
+            env.reseed(_episode_seed(cfg.seed, st.episode)); ts = env.reset()
+            agent.begin_episode(); buffer.start_episode(ts.observation)
+            tag = phase_at(cfg, st.frame) if mode == "pretrain" else 0
+            if mode == "pretrain": agent.begin_phase(tag)
+            selecting = agent.selects_head and len(heads["returns"]) < n_heads
+            if selecting: agent.use_head(len(heads["returns"]))
+            ep_return, ep_task_reward, ep_t0, ep_f0 = 0.0, 0.0, time.time(), st.frame
+            metrics_sum, n_upd = {}, 0
+            for step in range(steps_per_ep):
+                if agent.explore is not None and agent.skill_dim and mode == "pretrain" and step % cfg.explore.skill_every_steps == 0:
+                    agent.skill = agent.explore.sample_skill(1)[0].to(device)
+                a = agent.act(ts.observation, eval_mode=selecting, frame=st.frame, random=st.frame < agent.random_frames)
+                ts = env.step(a)
+                r = float(ts.reward or 0.0); ep_return += r
+                ep_task_reward += float(getattr(env, "last_task_reward", 0.0) or 0.0)
+                kw = {"skill": agent.skill.cpu().numpy()} if agent.skill_dim else {}
+                buffer.add(a, r, ts.observation, tag=tag, **kw)
+                st.frame += env.action_repeat; bar.update(env.action_repeat)
+                if (st.frame >= agent.learning_starts and head_known and buffer.can_sample(agent.update_horizon)
+                        and step % cfg.train.update_every_steps == 0):
+                    burst = agent.seed_burst and not st.seeding_done
+                    st.seeding_done = True
+                    do_updates(max(1, st.frame // env.action_repeat) if burst else 1)  # TD-MPC: one per seed step
+                if ts.last() or st.frame >= budget: break
+            # -- end of episode
+            if selecting:
+                heads["returns"].append(ep_return)
+                if len(heads["returns"]) == n_heads:
+                    heads["chosen"] = select_head(heads["returns"]); agent.use_head(heads["chosen"])
+                    atomic_write(out / "head_selection.json", json.dumps(
+                        {"zero_shot_returns": heads["returns"], "chosen_head": heads["chosen"],
+                         "frames": st.frame, "snapshot": snapshot_ref(snapshot, out)}, indent=2))
+            fps = (st.frame - ep_f0) / max(time.time() - ep_t0, 1e-9)
+            row = {"frame": st.frame, "episode": st.episode, "episode_return": round(ep_return, 3), "fps": round(fps, 1),
+                   "updates": st.updates, "head": agent.head}
+            if mode == "pretrain": row.update(phase=tag, task_reward=round(ep_task_reward, 3))
+            row.update({k: round(v / max(n_upd, 1), 5) for k, v in metrics_sum.items()})
+            trains.append(row); st.train_rows += 1; st.episode += 1
+            bar.set_postfix(ret=f"{ep_return:.1f}", fps=f"{fps:.0f}")
+            for f in [f for f in snaps_due if f <= st.frame]:
+                if not (out / f"snapshot_{f}.pt").exists():  # a snapshot once written is never rewritten
+                    save_snap(agent, out / f"snapshot_{f}.pt", frames=st.frame, domain=domain)
+                snaps_due.remove(f)
+            st.wall_s = time.time() - t0
+            if st.frame - last_ckpt >= cfg.train.checkpoint_every_frames or st.frame >= budget:
+                checkpoint(); last_ckpt = st.frame
+                if stop_at_frame is not None and st.frame >= stop_at_frame and st.frame < budget:
+                    bar.close(); return out
+        if mode != "pretrain" and (not st.eval_rows or int(float(evals.rows()[-1]["frame"])) < st.frame):
+            do_eval(); checkpoint()
+        mark_done(out, st.frame, time.time() - t0)
+    except KeyboardInterrupt as e:
+        bar.close()
+        raise RunInterrupted(f"{'terminated' if isinstance(e, Terminated) else 'interrupted'} at frame {st.frame}; "
+                             f"{_checkpoint_note(ckpt, last_ckpt)}; rerun the same command to resume",
+                             code=143 if isinstance(e, Terminated) else 130) from None
+    except OSError as e:
+        bar.close()
+        raise RunError(f"cannot write {e.filename or out}: {e.strerror or e}; {_checkpoint_note(ckpt, last_ckpt)}; "
+                       f"free some space and rerun the same command to resume", code=1) from None
     bar.close()
     return out

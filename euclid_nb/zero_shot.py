@@ -16,7 +16,8 @@ from tqdm.auto import tqdm
 from .config import Config, resolve_device, set_seed
 from .envs import make_env, domain_of, TASKS
 from .agent import select_head
-from .train import open_snapshot, finetune_config, snapshot_io, action_repeat, evaluate, prepare_run_dir
+from .train import open_snapshot, finetune_config, snapshot_io, action_repeat, evaluate
+from .rundir import check_out_dir, open_run_dir, prepare_run_dir, snapshot_ref, atomic_write
 
 # %% auto #0
 __all__ = ['zero_shot_returns', 'run_zero_shot', 'load_zero_shot', 'plot_zero_shot']
@@ -54,20 +55,22 @@ def run_zero_shot(snapshot, # a pre-training snapshot file
         if t not in TASKS: raise ValueError(f"unknown task {t!r}; valid tasks: {', '.join(TASKS)}")
         if domain_of(t) != snap["domain"]: raise ValueError(f"task {t} is not in the snapshot's domain {snap['domain']}")
     cfg = finetune_config(snap, profile, tasks[0], seed, tuple(overrides))
-    out = prepare_run_dir(out, cfg, {"mode": "zero_shot", "snapshot": str(Path(snapshot).resolve()),
-                                     "tasks": list(tasks), "episodes": episodes})
-    f = out / "zero_shot.json"
-    res = json.loads(f.read_text()) if f.exists() else {"snapshot": str(snapshot), "pretrain_frames": snap["frames"],
-                                                         "episodes": episodes, "tasks": {}}
+    out = check_out_dir(out)
     if cfg.train.threads: torch.set_num_threads(cfg.train.threads)
     set_seed(cfg.seed)
     agent = snapshot_io(cfg.method)[2](snap, cfg, device=resolve_device(cfg.train.device))
-    todo = [t for t in tasks if t not in res["tasks"]]
-    for t in tqdm(todo, desc=f"zero-shot s{seed}", unit="task", disable=not progress):
-        r = zero_shot_returns(agent, t, cfg, episodes)
-        means = [round(m, 3) for m, _ in r]
-        res["tasks"][t] = {"returns": means, "stds": [round(s, 3) for _, s in r], "best_head": select_head(means)}
-        tmp = f.with_suffix(".tmp"); tmp.write_text(json.dumps(res, indent=2)); tmp.replace(f)
+    with open_run_dir(out):  # files only once the run can start; one process per folder
+        prepare_run_dir(out, cfg, {"mode": "zero_shot", "snapshot": snapshot_ref(snapshot, out),
+                                   "tasks": list(tasks), "episodes": episodes})
+        f = out / "zero_shot.json"
+        res = json.loads(f.read_text()) if f.exists() else {"snapshot": snapshot_ref(snapshot, out), "pretrain_frames": snap["frames"],
+                                                             "episodes": episodes, "tasks": {}}
+        todo = [t for t in tasks if t not in res["tasks"]]
+        for t in tqdm(todo, desc=f"zero-shot s{seed}", unit="task", disable=not progress):
+            r = zero_shot_returns(agent, t, cfg, episodes)
+            means = [round(m, 3) for m, _ in r]
+            res["tasks"][t] = {"returns": means, "stds": [round(s, 3) for _, s in r], "best_head": select_head(means)}
+            atomic_write(f, json.dumps(res, indent=2))
     return res
 
 # %% ../nbs/13_zero_shot.ipynb #abf205e4

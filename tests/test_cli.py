@@ -35,7 +35,7 @@ def test_pretrain_then_finetune(tmp_path, agent, explore):
     assert snap.exists() and (pt / "snapshot_200.pt").exists()
     euclid("finetune", "--snapshot", str(snap), "--task", "walker_walk", "--profile", "smoke", "--out", str(ft))
     cfg = json.loads((ft / "config.json").read_text())
-    assert cfg["snapshot"] == str(snap.resolve()) and cfg["method"] == agent and cfg["mode"] == "finetune"
+    assert cfg["snapshot"] == "../pt/snapshot_400.pt" and cfg["method"] == agent and cfg["mode"] == "finetune"  # relative: a moved tree resumes
     assert int(rows(ft / "eval.csv")[-1]["frame"]) == 400
     if agent == "euclid":
         hs = json.loads((ft / "head_selection.json").read_text())

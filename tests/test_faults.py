@@ -1,0 +1,220 @@
+"""Fault injection: runs killed at exact points resume (or restart) to exactly the uninterrupted run; one process per
+run folder; every bad input is a clear message and a non-zero exit, never a traceback. Smoke profile throughout."""
+import csv, io, json, os, shutil, signal, subprocess, sys, time
+from pathlib import Path
+import pytest, torch
+
+ROOT = Path(__file__).resolve().parents[1]
+ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+EUCLID = [sys.executable, "-c", "from euclid_nb.cli import main; main()"]
+SCRATCH = ["train", "--agent", "tdmpc", "--task", "walker_stand", "--profile", "smoke", "--seed", "1"]
+PRETRAIN = ["pretrain", "--agent", "euclid", "--domain", "walker", "--profile", "smoke", "--seed", "1"]
+VOLATILE = {"wall_s", "fps"}  # wall-clock columns
+
+def euclid(args, out, check=True, fault=None):
+    pre = [sys.executable, str(ROOT / "tests" / "fault_run.py"), fault, "--"] if fault else EUCLID
+    r = subprocess.run([*pre, *args, "--out", str(out), "--no-progress"], capture_output=True, text=True, env=ENV, cwd=ROOT)
+    if check: assert r.returncode == 0, r.stdout + r.stderr
+    return r
+
+def table(path):
+    "A log's rows without its wall-clock columns."
+    if not Path(path).exists(): return None
+    return [{k: v for k, v in r.items() if k not in VOLATILE} for r in csv.DictReader(open(path))]
+
+def same_run(a: Path, b: Path):
+    "`b` holds exactly what the uninterrupted run `a` holds (logs up to wall-clock columns, snapshots byte for byte)."
+    for log in ("eval.csv", "train.csv"): assert table(a / log) == table(b / log), log
+    snaps = sorted(p.name for p in a.glob("snapshot_*.pt"))
+    assert snaps == sorted(p.name for p in b.glob("snapshot_*.pt"))
+    for s in snaps: assert (a / s).read_bytes() == (b / s).read_bytes(), s
+    if (a / "head_selection.json").exists():
+        assert json.loads((a / "head_selection.json").read_text())["zero_shot_returns"] == \
+               json.loads((b / "head_selection.json").read_text())["zero_shot_returns"]
+    assert not list(b.glob("*.tmp")), "stale temporary files"
+    assert (b / "done.json").exists()
+
+@pytest.fixture(scope="module")
+def baseline(tmp_path_factory):
+    "Uninterrupted runs: TD-MPC from scratch, EUCLID pre-training, and fine-tuning from its snapshot."
+    d = tmp_path_factory.mktemp("baseline")
+    euclid(SCRATCH, d / "scratch"); euclid(PRETRAIN, d / "pretrain")
+    euclid(finetune_args(d / "pretrain"), d / "finetune")
+    return d
+
+def finetune_args(pretrain_dir):
+    return ["finetune", "--snapshot", str(pretrain_dir / "snapshot_400.pt"), "--task", "walker_walk", "--profile", "smoke", "--seed", "1"]
+
+# kind of run, fault point (see tests/fault_run.py)
+CASES = [
+    ("scratch", "save_half:checkpoint.pt:1"),       # half-way through the first torch.save: no checkpoint yet
+    ("scratch", "save_half:checkpoint.pt:2"),       # half-way through the second: the first is intact
+    ("scratch", "before_rename:checkpoint.pt:2"),   # just before the atomic rename
+    ("scratch", "eval::2"),                         # during an evaluation
+    ("scratch", "csv_rewrite:train.csv:1"),         # during a CSV header rewrite
+    ("scratch", "episode::1"),                      # before the first checkpoint
+    ("pretrain", "after_rename:snapshot_200.pt:1"), # right after a snapshot, before its checkpoint
+    ("pretrain", "after_rename:snapshot_400.pt:1"), # after the last snapshot: earlier snapshots must not be rewritten
+    ("finetune", "episode::1"),                     # during head selection
+    ("finetune", "save_half:checkpoint.pt:2"),
+]
+
+@pytest.mark.parametrize("kind,fault", CASES)
+def test_kill_then_rerun_equals_uninterrupted(baseline, tmp_path, kind, fault):
+    args = {"scratch": SCRATCH, "pretrain": PRETRAIN, "finetune": finetune_args(baseline / "pretrain")}[kind]
+    out = tmp_path / "run"
+    r = euclid(args, out, check=False, fault=fault)
+    assert r.returncode == -signal.SIGKILL, r.stdout + r.stderr
+    r = euclid(args, out)
+    same_run(baseline / kind, out)
+
+@pytest.mark.parametrize("sig,code,word", [(signal.SIGINT, 130, "interrupted"), (signal.SIGTERM, 143, "terminated")])
+def test_ctrl_c_and_sigterm_say_how_to_resume(baseline, tmp_path, sig, code, word):
+    out = tmp_path / "run"
+    p = subprocess.Popen([*EUCLID, *SCRATCH, "--out", str(out), "--no-progress", "--frames", "4000"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT)
+    while not (out / "checkpoint.pt").exists() and p.poll() is None: time.sleep(0.05)
+    p.send_signal(sig); _, err = p.communicate(timeout=60)
+    assert p.returncode == code and f"{word} at frame" in err and "rerun the same command to resume" in err, err
+    assert "Traceback" not in err and "the last checkpoint (frame" in err, err
+
+def test_one_process_per_run_folder(baseline, tmp_path):
+    out = tmp_path / "run"
+    a = subprocess.Popen([sys.executable, str(ROOT / "tests" / "fault_run.py"), "pause_episode::1", "--", *SCRATCH,
+                          "--out", str(out), "--no-progress"], stdout=subprocess.PIPE, text=True, env=ENV, cwd=ROOT)
+    assert a.stdout.readline().strip() == "paused"  # A holds the folder
+    r = euclid(SCRATCH, out, check=False)
+    assert r.returncode == 2 and f"is in use by process {a.pid}" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    a.kill(); a.wait()  # a lock left by a dead process is taken over
+    euclid(SCRATCH, out)
+    same_run(baseline / "scratch", out)
+
+def test_damaged_checkpoint_is_a_message_and_deleting_it_restarts(baseline, tmp_path):
+    out = tmp_path / "run"
+    euclid([*SCRATCH], out, check=False, fault="before_rename:checkpoint.pt:2")
+    ck = out / "checkpoint.pt"; ck.write_bytes(ck.read_bytes()[:1000])
+    r = euclid(SCRATCH, out, check=False)
+    assert r.returncode == 2 and "is damaged" in r.stderr and "delete it and rerun" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    ck.unlink(); euclid(SCRATCH, out)  # following the advice works
+    same_run(baseline / "scratch", out)
+
+def test_demo_on_a_fresh_clone_gets_past_its_first_episode(tmp_path):
+    clone = tmp_path / "clone"
+    r = subprocess.run(["git", "clone", "-q", "--depth", "1", f"file://{ROOT}", str(clone)], capture_output=True, text=True)
+    if r.returncode: pytest.skip(f"not a git checkout: {r.stderr.strip()}")
+    train_csv = clone / "runs" / "demo" / "pretrain_walker_s0" / "train.csv"
+    for sig, code in ((signal.SIGINT, 130), (signal.SIGTERM, 143)):  # the second start finds the first's leftovers
+        p = subprocess.Popen([sys.executable, "-m", "euclid_nb.cli", "demo", "--no-progress", "--set", "env.episode_frames=40"],
+                             cwd=clone, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+        t0 = time.time()
+        while p.poll() is None and not (train_csv.exists() and len(table(train_csv)) >= 1) and time.time() - t0 < 240:
+            time.sleep(0.1)
+        assert p.poll() is None, p.communicate()[1]
+        p.send_signal(sig); _, err = p.communicate(timeout=120)
+        assert p.returncode == code and "rerun the same command to resume" in err and "Traceback" not in err, err
+
+# -- bad input: exit status and message, in-process (a traceback would fail the test as an exception)
+from euclid_nb.cli import main
+
+def cli(capsys, *argv):
+    with pytest.raises(SystemExit) as e: main([*argv])
+    return e.value.code, capsys.readouterr().err
+
+@pytest.fixture
+def snap_file(baseline, tmp_path):
+    "A copy of the baseline's snapshot, edited by `edit(dict)`."
+    def make(edit):
+        s = torch.load(baseline / "pretrain" / "snapshot_400.pt", weights_only=True); edit(s)
+        p = tmp_path / "edited.pt"; torch.save(s, p); return str(p)
+    return make
+
+BAD = [  # argv (without --out), expected code, a phrase of the message
+    (["train", "--task", "walker_stand", "--frames", "0"], 2, "--frames: must be an int > 0"),
+    (["pretrain", "--domain", "walker", "--frames", "-4"], 2, "--frames: must be an int > 0"),
+    (["train", "--task", "walker_stand", "--profile", "cpu", "--set", "model.horizon=500"], 2, "model.horizon=500"),
+    (["train", "--task", "walker_stand", "--set", "train.device=cuda"], 2, "no CUDA GPU"),
+    (["pretrain", "--domain", "walker", "--set", "domain=bogus"], 2, "domain is set with --domain"),
+    (["train", "--task", "walker_stand", "--set", "seed=3"], 2, "seed is set with --seed"),
+    (["train", "--task", "walker_stand", "--set", "task=walker_run"], 2, "task is set with --task"),
+    (["train", "--task", "walker_stand", "--set", "method=ddpg"], 2, "method is set with --agent"),
+    (["train", "--task", "walker_stand", "--set", "profile=paper"], 2, "profile is set with --profile"),
+    (["train", "--task", "walker_stand", "--set", "planner.temperature=inf"], 2, "planner.temperature: must be a finite number"),
+    (["train", "--task", "walker_stand", "--set", "model.rho=nan"], 2, "model.rho"),
+]
+
+@pytest.mark.parametrize("argv,code,phrase", BAD)
+def test_bad_input(capsys, tmp_path, argv, code, phrase):
+    out = tmp_path / "run"
+    got, err = cli(capsys, *argv, "--profile", "smoke", "--out", str(out), "--no-progress") if "--profile" not in argv \
+        else cli(capsys, *argv, "--out", str(out), "--no-progress")
+    assert got == code and phrase in err, err
+    assert not out.exists(), "a refused run leaves no files"
+
+def test_bad_out_folders(capsys, tmp_path, monkeypatch):
+    f = tmp_path / "file"; f.write_text("x")
+    for out, phrase in ((f, "is a file"), (f / "run", "which is a file"), ("", "--out is empty")):
+        code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
+        assert code == 2 and phrase in err, err
+    def denied(self, *a, **k): raise PermissionError(13, "Permission denied", str(self))
+    monkeypatch.setattr(Path, "mkdir", denied)  # a read-only place (root ignores chmod, so the OS error is simulated)
+    code, err = cli(capsys, *SCRATCH, "--out", str(tmp_path / "ro" / "run"), "--no-progress")
+    assert code == 2 and "cannot write the run folder" in err and "Permission denied" in err, err
+
+def test_a_failed_start_leaves_nothing_and_the_retry_runs(capsys, tmp_path):
+    out = tmp_path / "run"
+    code, err = cli(capsys, *SCRATCH, "--set", "train.device=cuda", "--out", str(out), "--no-progress")
+    assert code == 2 and not out.exists(), err
+    main([*SCRATCH, "--out", str(out), "--no-progress"]); assert (out / "done.json").exists()
+
+@pytest.mark.parametrize("edit,phrase", [
+    (lambda s: s.update(obs_dim=-1), "obs_dim must be a positive int, got -1"),
+    (lambda s: s.update(obs_dim="24"), "obs_dim must be a positive int, got '24'"),
+    (lambda s: s.update(domain="bogus"), "domain must be one of"),
+    (lambda s: s.update(format="other/1"), "not a euclid_nb snapshot"),
+])
+def test_bad_snapshots(capsys, tmp_path, snap_file, edit, phrase):
+    code, err = cli(capsys, "finetune", "--snapshot", snap_file(edit), "--task", "walker_walk", "--profile", "smoke",
+                    "--out", str(tmp_path / "ft"), "--no-progress")
+    assert code == 2 and phrase in err, err
+
+class Evil:
+    def __reduce__(self): return (os.system, ("echo pwned",))
+
+def test_hostile_pickle_names_the_global(capsys, tmp_path):
+    p = tmp_path / "evil.pt"; torch.save({"format": "euclid_nb.snapshot/1", "model": Evil()}, p)
+    code, err = cli(capsys, "finetune", "--snapshot", str(p), "--task", "walker_walk", "--profile", "smoke",
+                    "--out", str(tmp_path / "ft"), "--no-progress")
+    assert code == 2 and "unsupported global" in err and "system" in err and "weights_only" not in err, err
+
+def test_foreign_checkpoint_and_damaged_config(capsys, tmp_path, baseline):
+    out = tmp_path / "run"; out.mkdir(); torch.save({"foreign": 1}, out / "checkpoint.pt")
+    code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
+    assert code == 2 and "holds checkpoint.pt but no config.json" in err, err
+    (out / "config.json").write_text("{not json")
+    code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
+    assert code == 2 and f"{out / 'config.json'} is damaged" in err, err
+    shutil.copy(baseline / "scratch" / "config.json", out / "config.json")  # the right config, a foreign checkpoint
+    code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
+    assert code == 2 and "not a euclid_nb checkpoint" in err, err
+
+@pytest.mark.parametrize("argv,phrase", [
+    (["demo", "--seeds", "0"], "--seeds: must be an int > 0"),
+    (["bench", "--seconds", "-1"], "--seconds: must be a finite number > 0"),
+    (["zero-shot", "--snapshot", "x.pt", "--episodes", "0", "--out", "z"], "--episodes: must be an int > 0"),
+])
+def test_bad_numbers_of_other_commands(capsys, argv, phrase):
+    code, err = cli(capsys, *argv)
+    assert code == 2 and phrase in err, err
+
+def test_full_disk_names_the_file_and_the_intact_checkpoint(capsys, tmp_path, monkeypatch):
+    import euclid_nb.rundir as rundir
+    real, calls = torch.save, {"n": 0}
+    def save(obj, f, *a, **k):
+        calls["n"] += 1
+        if calls["n"] == 2: raise OSError(28, "No space left on device", getattr(f, "name", str(f)))
+        return real(obj, f, *a, **k)
+    monkeypatch.setattr(rundir.torch, "save", save)
+    out = tmp_path / "run"
+    code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
+    assert code == 1 and "No space left on device" in err and "checkpoint.pt.tmp" in err, err
+    assert "the last checkpoint (frame 200) is intact" in err and "Traceback" not in err, err
