@@ -12,6 +12,7 @@ import numpy as np
 import torch
 from .config import Config
 from .told import TOLD, TOLDLearner
+from .nets import resolve_precision, autocast
 from .planner import Planner
 from .diversity import PolicyEnsemble, diversity_loss
 from .intrinsic import Transitions, make_intrinsic
@@ -88,8 +89,9 @@ class Agent(LoopAgent):
         self.skill_dim = self.explore.skill_dim if self.explore is not None else 0
         self.model = TOLD(obs_dim, action_dim, m, latent_dim=latent_dim_for(cfg, domain), cond_dim=self.skill_dim).to(device)
         lr = m.lr_pretrain if mode == "pretrain" else m.lr_finetune
-        self.learner = TOLDLearner(self.model, m, lr=lr)
-        self.planner = Planner(cfg.planner, action_dim, gamma=m.gamma, policy_std=m.policy_noise)
+        self.precision = resolve_precision(cfg.train.precision, device)  # fp32 | bf16 forward passes
+        self.learner = TOLDLearner(self.model, m, lr=lr, precision=self.precision)
+        self.planner = Planner(cfg.planner, action_dim, gamma=m.gamma, policy_std=m.policy_noise, precision=self.precision)
         # policies of finished pre-training phases (frozen copies of `model.policy`)
         self.policies = PolicyEnsemble(make_policy=lambda: copy.deepcopy(self.model.policy)).to(device)
         self.phase = 0  # current pre-training phase h (0-based); the dynamics head used when acting/fine-tuning
@@ -171,8 +173,8 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
         head = batch.tag.clamp(max=m.num_heads - 1)
         extra = None
         if len(self.policies) > 0 and self.cfg.pretrain.alpha > 0:
-            def extra(z):
-                z = z.flatten(0, -2)
+            def extra(z):  # z: the detached rollout latents [H+1, B, latent]; z[0] encodes the sampled states
+                z = (z[0] if self.cfg.pretrain.diversity_states == "data" else z).flatten(0, -2)
                 c = None if cond is None else cond.repeat(z.shape[0] // cond.shape[0], 1)
                 earlier = self.policies.means(z) if c is None else self.policies.means(z, c)
                 return diversity_loss(self.model.pi_mean(z, cond=c), earlier, m.policy_noise,

@@ -6,12 +6,16 @@ Docs: https://euclid-nb.github.io/euclid_nb/bench.html.md"""
 
 # %% ../nbs/15_bench.ipynb #85e3f2fb
 from __future__ import annotations
-import time
+import contextlib, importlib, json, sys, time
+from pathlib import Path
+from types import SimpleNamespace
+import numpy as np
 import torch
 from .config import make_config, resolve_device
+from .nets import resolve_precision
 
 # %% auto #0
-__all__ = ['bench_models', 'run_bench']
+__all__ = ['bench_models', 'tdmpc_code_rates', 'run_bench']
 
 # %% ../nbs/15_bench.ipynb #4f838159
 def _rate(fn, seconds: float, warmup: int = 2) -> float:
@@ -21,41 +25,119 @@ def _rate(fn, seconds: float, warmup: int = 2) -> float:
     while time.perf_counter() - t0 < seconds: fn(); n += 1
     return n / (time.perf_counter() - t0)
 
+def _random_buffer(obs_dim: int, action_dim: int, dev, episodes: int = 4, length: int = 500, phases: int = 1):
+    from euclid_nb.buffer import ReplayBuffer
+    g = np.random.default_rng(0)
+    buf = ReplayBuffer(obs_dim, action_dim, capacity=episodes * length + 10, device=dev)
+    for ep in range(episodes):
+        buf.start_episode(g.standard_normal(obs_dim).astype(np.float32))
+        for t in range(length):
+            buf.add(g.uniform(-1, 1, action_dim).astype(np.float32), 0.1, g.standard_normal(obs_dim).astype(np.float32),
+                    tag=ep * phases // episodes)
+    return buf
+
 def bench_models(profile: str = "cpu", # config profile
                  seconds: float = 3.0, # time per measurement
                  obs_dim: int = 24, action_dim: int = 6, # walker's sizes
-                 device: str = "auto") -> dict:
-    "TOLD updates/s and planner decisions/s (one latent) at `profile`'s sizes."
-    from euclid_nb.told import TOLD, TOLDLearner
-    from euclid_nb.planner import Planner
-    from euclid_nb.buffer import ReplayBuffer
-    cfg, dev = make_config(profile), resolve_device(device)
-    m = cfg.model
-    model = TOLD(obs_dim, action_dim, m).to(dev)
-    learner = TOLDLearner(model, m, lr=m.lr_finetune)
-    buf = ReplayBuffer(obs_dim, action_dim, capacity=20_000, device=dev)
-    for ep in range(4):
-        buf.start_episode(torch.randn(obs_dim).numpy())
-        for t in range(500): buf.add(torch.rand(action_dim).numpy() * 2 - 1, 0.1, torch.randn(obs_dim).numpy())
-    upd = _rate(lambda: learner.update(buf.sample(m.batch_size, m.horizon)), seconds)
-    planner = Planner(cfg.planner, action_dim, gamma=m.gamma, policy_std=m.policy_noise)
-    z = model.encode(torch.randn(1, obs_dim, device=dev))
-    plan = _rate(lambda: planner.plan(model, z), seconds)
-    return {"profile": profile, "device": dev, "mlp_dim": m.mlp_dim, "batch": m.batch_size,
-            "samples": cfg.planner.num_samples, "updates_per_s": round(upd, 1), "decisions_per_s": round(plan, 1),
-            "agent_steps_per_s": round(1 / (1 / upd + 1 / plan), 1)}
+                 device: str = "auto",
+                 precision: str = "auto", # fp32 | bf16 | auto (`train.precision`)
+                ) -> dict:
+    "TD-MPC updates/s and planner decisions/s (one head), and EUCLID pre-training updates/s, at `profile`'s sizes."
+    from euclid_nb.agent import Agent
+    dev = resolve_device(device)
+    cfg = make_config(profile, f"train.precision={precision}", method="tdmpc", task="walker_stand")
+    agent = Agent(obs_dim, action_dim, cfg.override("model.num_heads=1"), mode="scratch", domain="walker", device=dev)
+    buf = _random_buffer(obs_dim, action_dim, dev)
+    upd = _rate(lambda: agent.update(buf), seconds)
+    z = agent.model.encode(torch.randn(1, obs_dim, device=dev))
+    plan = _rate(lambda: agent.planner.plan(agent.model, z, frame=10**9), seconds)
+    pcfg = make_config(profile, f"train.precision={precision}", "explore.method=disagreement", method="euclid", domain="walker")
+    H = pcfg.model.num_heads
+    pre = Agent(obs_dim, action_dim, pcfg, mode="pretrain", domain="walker", device=dev)
+    pre.begin_phase(H - 1)  # H-1 earlier policies: the diversity term at its largest
+    pbuf = _random_buffer(obs_dim, action_dim, dev, episodes=2 * H, phases=H)
+    pupd = _rate(lambda: pre.update(pbuf), seconds)
+    return {"profile": profile, "device": dev, "precision": agent.precision, "threads": torch.get_num_threads(),
+            "mlp_dim": cfg.model.mlp_dim, "batch": cfg.model.batch_size, "samples": cfg.planner.num_samples,
+            "elites": cfg.planner.num_elites, "heads": H, "updates_per_s": round(upd, 2), "decisions_per_s": round(plan, 2),
+            "agent_steps_per_s": round(1 / (1 / upd + 1 / plan), 2), "pretrain_updates_per_s": round(pupd, 2)}
 
-def run_bench(what: str = "all", profiles=("smoke", "cpu", "paper"), seconds: float = 3.0):
+# %% ../nbs/15_bench.ipynb #27acb26f
+@contextlib.contextmanager
+def _cuda_calls_are_noops():
+    "TD-MPC's code calls `.cuda()` on modules and tensors; on a CPU-only machine make those identity for a while."
+    saved = torch.Tensor.cuda, torch.nn.Module.cuda
+    torch.Tensor.cuda = lambda self, *a, **k: self
+    torch.nn.Module.cuda = lambda self, *a, **k: self
+    try: yield
+    finally: torch.Tensor.cuda, torch.nn.Module.cuda = saved
+
+def tdmpc_code_rates(src, # TD-MPC's `src/` folder (or the checkout holding it)
+                     profile: str = "cpu", seconds: float = 3.0, obs_dim: int = 24, action_dim: int = 6) -> dict:
+    "Updates/s and plans/s of TD-MPC's own `TDMPC` class at `profile`'s sizes (CPU, fp32, as published)."
+    src = Path(src); src = src / "src" if (src / "src" / "algorithm").is_dir() else src
+    if not (src / "algorithm" / "tdmpc.py").is_file():
+        raise ValueError(f"{src}: not TD-MPC's code (expected algorithm/tdmpc.py; fetch github.com/nicklashansen/tdmpc)")
+    cfg = make_config(profile); m, p = cfg.model, cfg.planner
+    tc = SimpleNamespace(modality="state", obs_shape=(obs_dim,), action_dim=action_dim, enc_dim=m.enc_dim,
+                         mlp_dim=m.mlp_dim, latent_dim=m.latent_dim, lr=m.lr_finetune,
+                         std_schedule=f"linear(0.5, {p.min_std}, 25000)", horizon_schedule=f"linear(1, {p.horizon}, 25000)",
+                         iterations=p.iterations, num_samples=p.num_samples, num_elites=p.num_elites,
+                         mixture_coef=p.policy_fraction, min_std=p.min_std, temperature=p.temperature, momentum=p.momentum,
+                         batch_size=m.batch_size, max_buffer_size=10**6, horizon=m.horizon, reward_coef=m.reward_coef,
+                         value_coef=m.value_coef, consistency_coef=m.consistency_coef, rho=m.rho, per_alpha=0.6,
+                         per_beta=0.4, grad_clip_norm=m.grad_clip, seed_steps=0, update_freq=2, tau=m.tau,
+                         discount=m.gamma, device="cpu", episode_length=500, train_steps=5000, frame_stack=1, img_size=84)
+    sys.path.insert(0, str(src))
+    try:
+        with _cuda_calls_are_noops():
+            h, t = importlib.import_module("algorithm.helper"), importlib.import_module("algorithm.tdmpc")
+            agent = t.TDMPC(tc); agent.device = torch.device("cpu")
+            buf, g = h.ReplayBuffer(tc), np.random.default_rng(0)
+            for _ in range(10):
+                ep = h.Episode(tc, g.standard_normal(obs_dim).astype(np.float32))
+                for i in range(tc.episode_length):
+                    ep += (g.standard_normal(obs_dim).astype(np.float32), torch.from_numpy(g.uniform(-1, 1, action_dim).astype(np.float32)),
+                           0.1, i == tc.episode_length - 1)
+                buf += ep
+            step = 10**6  # past its schedules: horizon 5, std min_std
+            upd = _rate(lambda: agent.update(buf, step), seconds)
+            obs = g.standard_normal(obs_dim).astype(np.float32)
+            plan = _rate(lambda: agent.plan(obs, eval_mode=False, step=step, t0=False), seconds)
+    finally:
+        sys.path.remove(str(src))
+        for name in [k for k in sys.modules if k == "algorithm" or k.startswith("algorithm.")]: del sys.modules[name]
+    return {"profile": profile, "code": "tdmpc", "updates_per_s": round(upd, 2), "decisions_per_s": round(plan, 2)}
+
+# %% ../nbs/15_bench.ipynb #3f6f95ed
+def run_bench(what: str = "all", profiles=("smoke", "cpu", "paper"), seconds: float = 3.0,
+              as_json: bool = False, # print one JSON list (one object per profile) instead of tables
+              against=None, # TD-MPC's code folder: time it too and print the ratios
+              precision: str = "auto"):
     "Print the benchmark tables (`euclid bench`)."
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, device {resolve_device('auto')}")
-    if what in ("envs", "all"):
+    say = (lambda *a: print(*a, file=sys.stderr)) if as_json else print
+    say(f"torch {torch.__version__}, {torch.get_num_threads()} threads, device {resolve_device('auto')}")
+    if what in ("envs", "all") and not as_json:
         from euclid_nb.envs import bench_envs
         res = bench_envs()
         print("\nenv frames/s (random actions, including resets)")
         for k, v in res.items(): print(f"  {k:10s} {v:10.0f}")
-    if what in ("models", "all"):
-        print("\nprofile  width batch samples  TOLD updates/s  planner decisions/s  agent steps/s (1 update + 1 plan)")
-        for p in profiles:
-            r = bench_models(p, seconds=seconds)
-            print(f"  {p:6s} {r['mlp_dim']:6d} {r['batch']:5d} {r['samples']:7d} {r['updates_per_s']:15.1f} "
-                  f"{r['decisions_per_s']:20.1f} {r['agent_steps_per_s']:14.1f}")
+    if what not in ("models", "all"): return
+    rows = []
+    for p in profiles:
+        r = bench_models(p, seconds=seconds, precision=precision)
+        if against is not None:
+            ref = tdmpc_code_rates(against, p, seconds=seconds)
+            r.update(tdmpc_code_updates_per_s=ref["updates_per_s"], tdmpc_code_decisions_per_s=ref["decisions_per_s"],
+                     updates_ratio=round(r["updates_per_s"] / ref["updates_per_s"], 2),
+                     decisions_ratio=round(r["decisions_per_s"] / ref["decisions_per_s"], 2))
+        rows.append(r)
+    if as_json: print(json.dumps(rows, indent=2)); return rows
+    print("\nprofile precision width batch samples elites  updates/s  decisions/s  EUCLID pre-training updates/s (H heads)")
+    for r in rows:
+        print(f"  {r['profile']:6s} {r['precision']:9s} {r['mlp_dim']:5d} {r['batch']:5d} {r['samples']:7d} {r['elites']:6d} "
+              f"{r['updates_per_s']:10.2f} {r['decisions_per_s']:12.2f} {r['pretrain_updates_per_s']:12.2f} ({r['heads']})")
+        if against is not None:
+            print(f"  {'':6s} {'tdmpc code':9s} {'':5s} {'':5s} {'':7s} {'':6s} {r['tdmpc_code_updates_per_s']:10.2f} "
+                  f"{r['tdmpc_code_decisions_per_s']:12.2f}   ratio {r['updates_ratio']:.2f}x / {r['decisions_ratio']:.2f}x")
+    return rows

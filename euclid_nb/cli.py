@@ -71,6 +71,9 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("what", nargs="?", default="all", choices=["envs", "models", "all"])
     b.add_argument("--profiles", default="smoke,cpu,paper")
     b.add_argument("--seconds", type=_positive_float, default=3.0)
+    b.add_argument("--json", action="store_true", help="print one JSON list, one object per profile")
+    b.add_argument("--against", default=None, metavar="DIR", help="also time TD-MPC's own code found at DIR (its checkout or src/)")
+    b.add_argument("--precision", default="auto", choices=["auto", "fp32", "bf16"])
     return ap
 
 # %% ../nbs/14_cli.ipynb #be7625ea
@@ -103,7 +106,10 @@ def build_config(args) -> tuple:
 def _command(args):
     if args.command == "bench":
         from euclid_nb.bench import run_bench
-        run_bench(args.what, profiles=args.profiles.split(","), seconds=args.seconds); return
+        bad = [p for p in args.profiles.split(",") if p not in PROFILES]
+        if bad: raise ConfigError(f"--profiles: {bad} not in {tuple(PROFILES)}")
+        run_bench(args.what, profiles=args.profiles.split(","), seconds=args.seconds, as_json=args.json,
+                  against=args.against, precision=args.precision); return
     if args.command == "demo":
         from euclid_nb.demo import run_demo
         _check_overrides(args.overrides)

@@ -76,6 +76,7 @@ class TrainConfig:
     log_every_frames: int = 1000
     device: str = "auto"  # auto: cuda if available, else cpu
     threads: int = 0  # torch CPU threads; 0 leaves torch's default
+    precision: str = "fp32"  # fp32 | bf16 (autocast: bf16 matmuls, fp32 weights and losses) | auto: bf16 on CUDA and on CPUs with bf16 matrix units
 
 @dataclass
 class PretrainConfig:
@@ -85,6 +86,7 @@ class PretrainConfig:
     seed_frames: int = 0  # EUCLID Table 5: 0 seed steps in PT
     alpha: float = 0.1  # diversity strength
     diversity_sign: int = 1  # +1: push policy h away from the earlier policies (the paper's stated intent); -1: the equation as printed
+    diversity_states: str = "data"  # data: Eq. 5's s ~ D, the batch's B sampled states; rollout: all H+1 rollout latents of the batch
 
 @dataclass
 class FinetuneConfig:
@@ -222,12 +224,16 @@ def validate(cfg: Config) -> Config:
     _check(p.min_std <= p.max_std, "planner.min_std", f"must be <= planner.max_std ({p.max_std}), got {p.min_std}")
     _check(cfg.ddpg.intrinsic_transition in ("nstep", "step"), "ddpg.intrinsic_transition",
            f"must be nstep or step, got {cfg.ddpg.intrinsic_transition!r}")
+    _check(cfg.pretrain.diversity_states in ("data", "rollout"), "pretrain.diversity_states",
+           f"must be data or rollout, got {cfg.pretrain.diversity_states!r}")
     _check(cfg.pretrain.diversity_sign in (1, -1), "pretrain.diversity_sign", f"must be +1 or -1, got {cfg.pretrain.diversity_sign!r}")
     snaps = tuple(cfg.pretrain.snapshot_frames)
     _check(all(isinstance(s, int) and s > 0 for s in snaps) and list(snaps) == sorted(snaps), "pretrain.snapshot_frames",
            f"must be increasing positive ints, got {snaps!r}")
     _check(cfg.pretrain.pretrain_frames % m.num_heads == 0, "pretrain.pretrain_frames",
            f"must split into model.num_heads={m.num_heads} equal phases, got {cfg.pretrain.pretrain_frames}")
+    _check(cfg.train.precision in ("auto", "fp32", "bf16"), "train.precision",
+           f"must be auto, fp32 or bf16, got {cfg.train.precision!r}")
     _check(cfg.train.device in ("auto", "cpu", "cuda") or cfg.train.device.startswith("cuda:"), "train.device",
            f"must be auto, cpu, cuda or cuda:N, got {cfg.train.device!r}")
     return cfg

@@ -7,13 +7,14 @@ Docs: https://euclid-nb.github.io/euclid_nb/nets.html.md"""
 # %% ../nbs/03_nets.ipynb #34450881
 from __future__ import annotations
 import math
+from pathlib import Path
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
 # %% auto #0
-__all__ = ['orthogonal_init', 'zero_last_layer', 'mlp', 'adam', 'EnsembleLinear', 'EnsembleLayerNorm', 'EnsembleMLP',
-           'member_mlp']
+__all__ = ['orthogonal_init', 'zero_last_layer', 'mlp', 'adam', 'cpu_has_bf16_units', 'resolve_precision', 'autocast',
+           'EnsembleLinear', 'EnsembleLayerNorm', 'EnsembleMLP', 'member_mlp']
 
 # %% ../nbs/03_nets.ipynb #cbda8185
 def orthogonal_init(m: nn.Module):
@@ -53,6 +54,26 @@ def adam(params, # parameters (an iterable; it is listed once)
     params = list(params)
     try: return torch.optim.Adam(params, lr=lr, fused=True)
     except (RuntimeError, TypeError, ValueError): return torch.optim.Adam(params, lr=lr)
+
+# %% ../nbs/03_nets.ipynb #4bcaef96
+def cpu_has_bf16_units() -> bool:
+    "Does this CPU have bf16 matrix units (AMX-BF16 or AVX512-BF16, read from /proc/cpuinfo)?"
+    try: flags = Path("/proc/cpuinfo").read_text()
+    except OSError: return False
+    return "amx_bf16" in flags or "avx512_bf16" in flags
+
+def resolve_precision(precision: str, # auto | fp32 | bf16
+                      device, # where the networks live
+                     ) -> str:
+    "`auto` becomes bf16 on CUDA with bf16 support and on CPUs with bf16 matrix units, else fp32."
+    if precision != "auto": return precision
+    if str(device).startswith("cuda"): return "bf16" if torch.cuda.is_bf16_supported() else "fp32"
+    return "bf16" if cpu_has_bf16_units() else "fp32"
+
+def autocast(precision: str, # fp32 | bf16 (resolved)
+             device) -> torch.autocast:
+    "The context forward passes run in: bf16 autocast, or a disabled one for fp32."
+    return torch.autocast("cuda" if str(device).startswith("cuda") else "cpu", dtype=torch.bfloat16, enabled=precision == "bf16")
 
 # %% ../nbs/03_nets.ipynb #28bf6145
 class EnsembleLinear(nn.Module):

@@ -10,7 +10,7 @@ import time
 import torch
 import torch.nn as nn
 from .config import PlannerConfig
-from .nets import mlp, orthogonal_init
+from .nets import mlp, orthogonal_init, autocast
 
 # %% auto #0
 __all__ = ['linear_schedule', 'estimate_value', 'policy_trajectories', 'Planner', 'StubModel', 'bench_planner']
@@ -93,8 +93,9 @@ class Planner:
                  action_dim: int, # size of an action
                  gamma: float = 0.99, # discount of the value estimate
                  policy_std: float = 0.05, # noise of the policy when it rolls out its trajectories (TD-MPC: min_std)
+                 precision: str = "fp32", # fp32 | bf16: the model's forward passes under autocast; the MPPI statistics stay fp32
                 ):
-        self.cfg, self.action_dim, self.gamma, self.policy_std = cfg, action_dim, gamma, policy_std
+        self.cfg, self.action_dim, self.gamma, self.policy_std, self.precision = cfg, action_dim, gamma, policy_std, precision
         self.reset()
 
     def reset(self):
@@ -152,7 +153,8 @@ class Planner:
         L, N, Np, min_std = self.horizon(frame), c.num_samples, self.num_pi, self.min_std(frame)
         M = N + Np
         k = min(c.num_elites, M)
-        pi_actions = policy_trajectories(model, z, L, Np, self.policy_std, head, cond) if Np > 0 else None
+        with autocast(self.precision, dev):
+            pi_actions = policy_trajectories(model, z, L, Np, self.policy_std, head, cond).to(dt) if Np > 0 else None
         z_all, cond_all = z.repeat_interleave(M, 0), _repeat_cond(cond, B, M)
         mu = self.init_mean(B, L, dev, dt).transpose(0, 1).contiguous()  # [L, B, A]
         std = torch.full_like(mu, c.max_std)
@@ -160,7 +162,8 @@ class Planner:
         for _ in range(c.iterations):
             actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
             if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
-            value = estimate_value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all).view(B, M)
+            with autocast(self.precision, dev):
+                value = estimate_value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all).view(B, M).to(dt)
             value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
             elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max
             elite = actions.gather(2, idx.view(1, B, k, 1).expand(L, B, k, A))  # [L, B, k, A]

@@ -12,7 +12,7 @@ from typing import Callable
 import torch
 import torch.nn as nn
 from .config import ModelConfig
-from .nets import mlp, EnsembleMLP, orthogonal_init, zero_last_layer, adam
+from .nets import mlp, EnsembleMLP, orthogonal_init, zero_last_layer, adam, autocast
 from .multihead import MultiHeadDynamics, check_heads
 from .buffer import Batch
 
@@ -126,8 +126,9 @@ class TOLDLearner:
                  cfg: ModelConfig, # coefficients, rho, gamma, tau, target_update_every, grad_clip, policy_noise
                  lr: float, # Adam learning rate of both optimisers (EUCLID: 1e-4 pre-training, 1e-3 fine-tuning)
                  seed: int | None = None, # seed of the learner's noise RNG (None: drawn from torch's global RNG)
+                 precision: str = "fp32", # fp32 | bf16: the forward passes' autocast (`euclid_nb.nets.autocast`)
                 ):
-        self.model, self.cfg = model, cfg
+        self.model, self.cfg, self.precision = model, cfg, precision
         self.target = copy.deepcopy(model).requires_grad_(False)
         self.pi_params = list(model.policy.parameters())
         pi_ids = {id(p) for p in self.pi_params}
@@ -166,17 +167,19 @@ class TOLDLearner:
             check_heads(head, m.num_heads); head = head.to(self.device)
         cond = _cond_steps(None if cond is None else cond.to(self.device), H)
         c_now, c_next = (None, None) if cond is None else (cond[:-1], cond[1:])
-        with torch.no_grad():
-            z_target = tgt.encode(batch.obs[1:])  # consistency targets h_-(s_{t+1})
-            z_next = m.encode(batch.obs[1:])  # TD-MPC: online encoder + online (noisy) policy + target Q
-            a_next = m.pi(z_next, cfg.policy_noise, c_next, generator=self.generator)
-            y = r + cfg.gamma * torch.min(*tgt.Q(z_next, a_next, c_next))  # [H, B]
-        z = m.encode(batch.obs[0])
-        z_roll = [z]
-        for t in range(H): z_roll.append(m.next(z_roll[-1], batch.action[t], head))  # latent rollout (sequential)
-        z_roll = torch.stack(z_roll)  # [H+1, B, latent], differentiable
-        q1, q2 = m.Q(z_roll[:-1], batch.action, c_now)  # all H steps in one batched call each
-        r_hat = m.reward(z_roll[:-1], batch.action)
+        with autocast(self.precision, self.device):  # networks in bf16 if asked; every loss below in fp32
+            with torch.no_grad():
+                z_target = tgt.encode(batch.obs[1:])  # consistency targets h_-(s_{t+1})
+                z_next = m.encode(batch.obs[1:])  # TD-MPC: online encoder + online (noisy) policy + target Q
+                a_next = m.pi(z_next, cfg.policy_noise, c_next, generator=self.generator)
+                y = r + cfg.gamma * torch.min(*tgt.Q(z_next, a_next, c_next)).float()  # [H, B]
+            z = m.encode(batch.obs[0])
+            z_roll = [z]
+            for t in range(H): z_roll.append(m.next(z_roll[-1], batch.action[t], head))  # latent rollout (sequential)
+            z_roll = torch.stack(z_roll)  # [H+1, B, latent], differentiable
+            q1, q2 = m.Q(z_roll[:-1], batch.action, c_now)  # all H steps in one batched call each
+            r_hat = m.reward(z_roll[:-1], batch.action)
+        z_roll, z_target, q1, q2, r_hat = (x.float() for x in (z_roll, z_target, q1, q2, r_hat))
         w = (cfg.rho ** torch.arange(H, device=self.device, dtype=z.dtype))[:, None]  # rho^t
         cons = (w * (z_roll[1:] - z_target).pow(2).mean(-1)).sum(0)  # [B]
         rew = (w * (r_hat - r).pow(2)).sum(0)
@@ -201,10 +204,12 @@ class TOLDLearner:
         cfg, m = self.cfg, self.model
         zs = zs.detach().to(self.device)
         cond = _cond_steps(None if cond is None else cond.to(self.device), zs.shape[0] - 1)
-        a = m.pi(zs, cfg.policy_noise, cond, generator=self.generator)
+        with autocast(self.precision, self.device):
+            a = m.pi(zs, cfg.policy_noise, cond, generator=self.generator)
+            q = torch.min(*m.Q(zs, a, cond)).float()
+            extra = torch.as_tensor(policy_extra_loss(zs) if policy_extra_loss is not None else 0.0, device=self.device).float()
         w = cfg.rho ** torch.arange(zs.shape[0], device=self.device, dtype=zs.dtype)
-        q_loss = (-torch.min(*m.Q(zs, a, cond)).mean(1) * w).sum()
-        extra = torch.as_tensor(policy_extra_loss(zs) if policy_extra_loss is not None else 0.0, device=self.device)
+        q_loss = (-q.mean(1) * w).sum()
         self.pi_optim.zero_grad(set_to_none=True)
         (q_loss + extra).backward(inputs=self.pi_params)  # gradients reach the policy only: Q, encoder etc. untouched
         grad_norm = torch.nn.utils.clip_grad_norm_(self.pi_params, cfg.grad_clip)

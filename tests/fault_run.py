@@ -24,7 +24,9 @@ def main():
     def hit() -> bool:
         count["n"] += 1; return count["n"] == n
 
-    import torch, euclid_nb.rundir as rundir, euclid_nb.train as train
+    import torch, euclid_nb.train as train
+    try: import euclid_nb.rundir as rundir
+    except ImportError: rundir = train  # the code before euclid_nb.rundir (to measure what the faults did there)
     real_save, real_replace = torch.save, os.replace
     name_of = lambda f: Path(getattr(f, "name", f)).name
     if kind == "save_half":

@@ -104,11 +104,13 @@ def test_demo_on_a_fresh_clone_gets_past_its_first_episode(tmp_path):
     if r.returncode: pytest.skip(f"not a git checkout: {r.stderr.strip()}")
     train_csv = clone / "runs" / "demo" / "pretrain_walker_s0" / "train.csv"
     for sig, code in ((signal.SIGINT, 130), (signal.SIGTERM, 143)):  # the second start finds the first's leftovers
-        p = subprocess.Popen([sys.executable, "-m", "euclid_nb.cli", "demo", "--no-progress", "--set", "env.episode_frames=40"],
+        p = subprocess.Popen([*EUCLID, "demo", "--no-progress", "--set", "env.episode_frames=40"],  # the clone's code (cwd first)
                              cwd=clone, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
-        t0 = time.time()
-        while p.poll() is None and not (train_csv.exists() and len(table(train_csv)) >= 1) and time.time() - t0 < 240:
-            time.sleep(0.1)
+        lock, t0 = train_csv.parent / ".lock", time.time()
+        def owns():  # this process holds the folder and has written its first episode's row
+            return (lock.exists() and lock.read_text().strip() == str(p.pid) and train_csv.exists()
+                    and train_csv.stat().st_mtime >= lock.stat().st_mtime and len(table(train_csv)) >= 1)
+        while p.poll() is None and not owns() and time.time() - t0 < 240: time.sleep(0.1)
         assert p.poll() is None, p.communicate()[1]
         p.send_signal(sig); _, err = p.communicate(timeout=120)
         assert p.returncode == code and "rerun the same command to resume" in err and "Traceback" not in err, err
