@@ -91,7 +91,8 @@ class Agent(LoopAgent):
         lr = m.lr_pretrain if mode == "pretrain" else m.lr_finetune
         self.precision = resolve_precision(cfg.train.precision, device)  # fp32 | bf16 forward passes
         self.learner = TOLDLearner(self.model, m, lr=lr, precision=self.precision)
-        self.planner = Planner(cfg.planner, action_dim, gamma=m.gamma, policy_std=m.policy_noise, precision=self.precision)
+        self.planner = Planner(cfg.planner, action_dim, gamma=m.gamma, policy_std=m.policy_noise,
+                               precision=resolve_precision(cfg.planner.precision, device))
         # policies of finished pre-training phases (frozen copies of `model.policy`)
         self.policies = PolicyEnsemble(make_policy=lambda: copy.deepcopy(self.model.policy)).to(device)
         self.phase = 0  # current pre-training phase h (0-based); the dynamics head used when acting/fine-tuning

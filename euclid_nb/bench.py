@@ -40,24 +40,26 @@ def bench_models(profile: str = "cpu", # config profile
                  seconds: float = 3.0, # time per measurement
                  obs_dim: int = 24, action_dim: int = 6, # walker's sizes
                  device: str = "auto",
-                 precision: str = "auto", # fp32 | bf16 | auto (`train.precision`)
+                 precision: str | None = None, # fp32 | bf16 | auto for the updates and the planner (None: the profile's)
                 ) -> dict:
     "TD-MPC updates/s and planner decisions/s (one head), and EUCLID pre-training updates/s, at `profile`'s sizes."
     from euclid_nb.agent import Agent
     dev = resolve_device(device)
-    cfg = make_config(profile, f"train.precision={precision}", method="tdmpc", task="walker_stand")
+    prec = [] if precision is None else [f"train.precision={precision}", f"planner.precision={precision}"]
+    cfg = make_config(profile, *prec, method="tdmpc", task="walker_stand")
     agent = Agent(obs_dim, action_dim, cfg.override("model.num_heads=1"), mode="scratch", domain="walker", device=dev)
     buf = _random_buffer(obs_dim, action_dim, dev)
     upd = _rate(lambda: agent.update(buf), seconds)
     z = agent.model.encode(torch.randn(1, obs_dim, device=dev))
     plan = _rate(lambda: agent.planner.plan(agent.model, z, frame=10**9), seconds)
-    pcfg = make_config(profile, f"train.precision={precision}", "explore.method=disagreement", method="euclid", domain="walker")
+    pcfg = make_config(profile, *prec, "explore.method=disagreement", method="euclid", domain="walker")
     H = pcfg.model.num_heads
     pre = Agent(obs_dim, action_dim, pcfg, mode="pretrain", domain="walker", device=dev)
     pre.begin_phase(H - 1)  # H-1 earlier policies: the diversity term at its largest
     pbuf = _random_buffer(obs_dim, action_dim, dev, episodes=2 * H, phases=H)
     pupd = _rate(lambda: pre.update(pbuf), seconds)
-    return {"profile": profile, "device": dev, "precision": agent.precision, "threads": torch.get_num_threads(),
+    return {"profile": profile, "device": dev, "precision": agent.precision, "planner_precision": agent.planner.precision,
+            "threads": torch.get_num_threads(),
             "mlp_dim": cfg.model.mlp_dim, "batch": cfg.model.batch_size, "samples": cfg.planner.num_samples,
             "elites": cfg.planner.num_elites, "heads": H, "updates_per_s": round(upd, 2), "decisions_per_s": round(plan, 2),
             "agent_steps_per_s": round(1 / (1 / upd + 1 / plan), 2), "pretrain_updates_per_s": round(pupd, 2)}
@@ -113,7 +115,7 @@ def tdmpc_code_rates(src, # TD-MPC's `src/` folder (or the checkout holding it)
 def run_bench(what: str = "all", profiles=("smoke", "cpu", "paper"), seconds: float = 3.0,
               as_json: bool = False, # print one JSON list (one object per profile) instead of tables
               against=None, # TD-MPC's code folder: time it too and print the ratios
-              precision: str = "auto"):
+              precision: str | None = None): # fp32 | bf16 | auto for updates and planner (None: each profile's settings)
     "Print the benchmark tables (`euclid bench`)."
     say = (lambda *a: print(*a, file=sys.stderr)) if as_json else print
     say(f"torch {torch.__version__}, {torch.get_num_threads()} threads, device {resolve_device('auto')}")
@@ -133,9 +135,9 @@ def run_bench(what: str = "all", profiles=("smoke", "cpu", "paper"), seconds: fl
                      decisions_ratio=round(r["decisions_per_s"] / ref["decisions_per_s"], 2))
         rows.append(r)
     if as_json: print(json.dumps(rows, indent=2)); return rows
-    print("\nprofile precision width batch samples elites  updates/s  decisions/s  EUCLID pre-training updates/s (H heads)")
+    print("\nprofile precision(upd/plan) width batch samples elites  updates/s  decisions/s  EUCLID pre-training updates/s (H heads)")
     for r in rows:
-        print(f"  {r['profile']:6s} {r['precision']:9s} {r['mlp_dim']:5d} {r['batch']:5d} {r['samples']:7d} {r['elites']:6d} "
+        print(f"  {r['profile']:6s} {r['precision'] + '/' + r['planner_precision']:9s} {r['mlp_dim']:5d} {r['batch']:5d} {r['samples']:7d} {r['elites']:6d} "
               f"{r['updates_per_s']:10.2f} {r['decisions_per_s']:12.2f} {r['pretrain_updates_per_s']:12.2f} ({r['heads']})")
         if against is not None:
             print(f"  {'':6s} {'tdmpc code':9s} {'':5s} {'':5s} {'':7s} {'':6s} {r['tdmpc_code_updates_per_s']:10.2f} "

@@ -73,7 +73,7 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--seconds", type=_positive_float, default=3.0)
     b.add_argument("--json", action="store_true", help="print one JSON list, one object per profile")
     b.add_argument("--against", default=None, metavar="DIR", help="also time TD-MPC's own code found at DIR (its checkout or src/)")
-    b.add_argument("--precision", default="auto", choices=["auto", "fp32", "bf16"])
+    b.add_argument("--precision", default=None, choices=["auto", "fp32", "bf16"], help="updates and planner (default: each profile's)")
     return ap
 
 # %% ../nbs/14_cli.ipynb #be7625ea

@@ -63,6 +63,7 @@ class PlannerConfig:
     max_std: float = 2.0
     horizon_schedule_frames: int = 0  # >0: grow the horizon from 1 to `horizon` over these frames (TD-MPC); EUCLID: off
     std_schedule_frames: int = 0  # >0: decay min_std from 0.5 to `min_std` over these frames (TD-MPC); EUCLID: off
+    precision: str = "auto"  # of the planner's forward passes: fp32 | bf16 | auto (as `train.precision`); the cpu profile: fp32 (faster at width 256)
 
 @dataclass
 class TrainConfig:
@@ -76,7 +77,7 @@ class TrainConfig:
     log_every_frames: int = 1000
     device: str = "auto"  # auto: cuda if available, else cpu
     threads: int = 0  # torch CPU threads; 0 leaves torch's default
-    precision: str = "fp32"  # fp32 | bf16 (autocast: bf16 matmuls, fp32 weights and losses) | auto: bf16 on CUDA and on CPUs with bf16 matrix units
+    precision: str = "auto"  # of the updates: fp32 | bf16 (autocast: bf16 matmuls, fp32 weights, losses, optimiser) | auto: bf16 on CUDA and on CPUs with bf16 matrix units
 
 @dataclass
 class PretrainConfig:
@@ -232,8 +233,8 @@ def validate(cfg: Config) -> Config:
            f"must be increasing positive ints, got {snaps!r}")
     _check(cfg.pretrain.pretrain_frames % m.num_heads == 0, "pretrain.pretrain_frames",
            f"must split into model.num_heads={m.num_heads} equal phases, got {cfg.pretrain.pretrain_frames}")
-    _check(cfg.train.precision in ("auto", "fp32", "bf16"), "train.precision",
-           f"must be auto, fp32 or bf16, got {cfg.train.precision!r}")
+    for key, v in (("train.precision", cfg.train.precision), ("planner.precision", cfg.planner.precision)):
+        _check(v in ("auto", "fp32", "bf16"), key, f"must be auto, fp32 or bf16, got {v!r}")
     _check(cfg.train.device in ("auto", "cpu", "cuda") or cfg.train.device.startswith("cuda:"), "train.device",
            f"must be auto, cpu, cuda or cuda:N, got {cfg.train.device!r}")
     return cfg
@@ -243,7 +244,7 @@ PROFILES = {
     "paper": {},
     "cpu": {
         "model.mlp_dim": 256, "model.batch_size": 256, "model.buffer_capacity": 200_000,
-        "planner.num_samples": 128, "planner.num_elites": 16,
+        "planner.num_samples": 128, "planner.num_elites": 16, "planner.precision": "fp32",
         "train.train_frames": 100_000, "train.eval_every_frames": 5000, "train.eval_episodes": 5,
         "train.checkpoint_every_frames": 5000,
         "pretrain.pretrain_frames": 100_000, "pretrain.snapshot_frames": (20_000, 50_000, 100_000),
@@ -255,7 +256,7 @@ PROFILES = {
         "model.latent_dim": 8, "model.latent_dim_humanoid": 8, "model.enc_dim": 16, "model.mlp_dim": 16,
         "model.num_heads": 2, "model.batch_size": 8, "model.horizon": 3, "model.buffer_capacity": 10_000,
         "planner.iterations": 2, "planner.horizon": 3, "planner.num_samples": 16, "planner.num_elites": 4,
-        "planner.policy_fraction": 0.25,
+        "planner.policy_fraction": 0.25, "planner.precision": "fp32", "train.precision": "fp32",
         "train.seed_frames": 100, "train.train_frames": 400, "train.eval_every_frames": 200, "train.eval_episodes": 1,
         "train.checkpoint_every_frames": 200, "train.log_every_frames": 100,
         "pretrain.pretrain_frames": 400, "pretrain.snapshot_frames": (200, 400),

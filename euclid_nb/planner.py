@@ -147,14 +147,19 @@ class Planner:
              cond: torch.Tensor | None = None, # policy/critic conditioning, `[B, c]` or `[c]`
             ) -> torch.Tensor:
         "Plan from each latent; the first action of the refined plan, `[B, action_dim]` in [-1, 1]."
-        c, single = self.cfg, z.dim() == 1
+        single = z.dim() == 1
         if single: z = z[None]
+        with autocast(self.precision, z.device):  # one region: the weights are cast to bf16 once per plan
+            return self._plan(model, z, head, eval_mode, frame, cond, single)
+
+    def _plan(self, model, z, head, eval_mode, frame, cond, single):
+        "`plan`'s MPPI iterations (the model's outputs are cast back to the latents' dtype: the statistics stay fp32)."
+        c = self.cfg
         B, A, dev, dt = z.shape[0], self.action_dim, z.device, z.dtype
         L, N, Np, min_std = self.horizon(frame), c.num_samples, self.num_pi, self.min_std(frame)
         M = N + Np
         k = min(c.num_elites, M)
-        with autocast(self.precision, dev):
-            pi_actions = policy_trajectories(model, z, L, Np, self.policy_std, head, cond).to(dt) if Np > 0 else None
+        pi_actions = policy_trajectories(model, z, L, Np, self.policy_std, head, cond).to(dt) if Np > 0 else None
         z_all, cond_all = z.repeat_interleave(M, 0), _repeat_cond(cond, B, M)
         mu = self.init_mean(B, L, dev, dt).transpose(0, 1).contiguous()  # [L, B, A]
         std = torch.full_like(mu, c.max_std)
@@ -162,8 +167,7 @@ class Planner:
         for _ in range(c.iterations):
             actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
             if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
-            with autocast(self.precision, dev):
-                value = estimate_value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all).view(B, M).to(dt)
+            value = estimate_value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all).view(B, M).to(dt)
             value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
             elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max
             elite = actions.gather(2, idx.view(1, B, k, 1).expand(L, B, k, A))  # [L, B, k, A]
