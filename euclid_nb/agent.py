@@ -11,18 +11,23 @@ import copy
 import numpy as np
 import torch
 from .config import Config
-from .told import TOLD, TOLDLearner
+from .told import TOLD, TOLDLearner, RunningScale
 from .nets import resolve_precision, autocast
 from .planner import Planner
 from .diversity import PolicyEnsemble, diversity_loss
 from .intrinsic import Transitions, make_intrinsic
 
 # %% auto #0
-__all__ = ['SNAPSHOT_FORMAT', 'SNAPSHOT_KEYS', 'REUSABLE', 'latent_dim_for', 'LoopAgent', 'Agent', 'act_batch', 'begin_episode',
-           'update', 'phase_at', 'begin_phase', 'phase_policies', 'agent_state', 'load_agent_state', 'SnapshotError',
-           'save_snapshot', 'load_snapshot', 'finetune_agent', 'use_head', 'select_head']
+__all__ = ['SNAPSHOT_FORMAT', 'SNAPSHOT_KEYS', 'REUSABLE', 'pretrain_policy_std', 'latent_dim_for', 'LoopAgent', 'Agent',
+           'act_batch', 'begin_episode', 'update', 'phase_at', 'begin_phase', 'phase_policies', 'agent_state',
+           'load_agent_state', 'SnapshotError', 'save_snapshot', 'load_snapshot', 'finetune_agent', 'use_head',
+           'select_head']
 
 # %% ../nbs/09_agent.ipynb #1c8956c4
+def pretrain_policy_std(cfg: Config) -> float:
+    "The std of the policies' Gaussian in pre-training (`pretrain.policy_std`, 0: `model.policy_noise`)."
+    return cfg.pretrain.policy_std or cfg.model.policy_noise
+
 def latent_dim_for(cfg: Config, domain: str) -> int:
     "EUCLID's latent size: 50, humanoid 100 (Table 5)."
     return cfg.model.latent_dim_humanoid if domain == "humanoid" else cfg.model.latent_dim
@@ -93,6 +98,9 @@ class Agent(LoopAgent):
         self.learner = TOLDLearner(self.model, m, lr=lr, precision=self.precision)
         self.planner = Planner(cfg.planner, action_dim, gamma=m.gamma, policy_std=m.policy_noise,
                                precision=resolve_precision(cfg.planner.precision, device))
+        if mode == "pretrain":  # the policies' optimisation follows URLB's DDPG (noise std 0.2) and meets the diversity term at scale
+            self.learner.policy_std = pretrain_policy_std(cfg)
+            if cfg.pretrain.q_scale == "running": self.learner.q_scale = RunningScale(cfg.pretrain.q_scale_tau)
         # policies of finished pre-training phases (frozen copies of `model.policy`)
         self.policies = PolicyEnsemble(make_policy=lambda: copy.deepcopy(self.model.policy)).to(device)
         self.phase = 0  # current pre-training phase h (0-based); the dynamics head used when acting/fine-tuning
@@ -137,7 +145,7 @@ def act_batch(self: Agent, obs: torch.Tensor, # [B, obs_dim] on the agent's devi
     z = self.model.encode(obs)
     cond = _cond(self, z.shape[0])
     if self.mode == "pretrain":
-        return self.model.pi(z, std=0.0 if eval_mode else self.cfg.model.policy_noise, cond=cond)
+        return self.model.pi(z, std=0.0 if eval_mode else pretrain_policy_std(self.cfg), cond=cond)
     return self.planner.plan(self.model, z, head=self.head, eval_mode=eval_mode, frame=frame, cond=cond)
 
 Agent.act_batch = act_batch
@@ -171,16 +179,23 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
     cond = batch.extras["skill"][0] if "skill" in batch.extras else None
     if self.mode == "pretrain":
         reward, metrics = _intrinsic(self, batch)
-        head = batch.tag.clamp(max=m.num_heads - 1)
-        extra = None
-        if len(self.policies) > 0 and self.cfg.pretrain.alpha > 0:
-            def extra(z):  # z: the detached rollout latents [H+1, B, latent]; z[0] encodes the sampled states
-                z = (z[0] if self.cfg.pretrain.diversity_states == "data" else z).flatten(0, -2)
-                c = None if cond is None else cond.repeat(z.shape[0] // cond.shape[0], 1)
-                earlier = self.policies.means(z) if c is None else self.policies.means(z, c)
-                return diversity_loss(self.model.pi_mean(z, cond=c), earlier, m.policy_noise,
-                                      self.cfg.pretrain.alpha, sign=self.cfg.pretrain.diversity_sign)
+        pt = self.cfg.pretrain
+        head = self.phase if pt.head_training == "phase" else batch.tag.clamp(max=m.num_heads - 1)
+        seen = {}
+        def extra(z):  # z: the detached rollout latents [H+1, B, latent]; z[0] encodes the sampled states
+            z = (z[0] if pt.diversity_states == "data" else z).flatten(0, -2)
+            c = None if cond is None else cond.repeat(z.shape[0] // cond.shape[0], 1)
+            mu = self.model.pi_mean(z, cond=c)
+            seen["mu"] = mu.detach()
+            if not len(self.policies) or pt.alpha <= 0: return torch.zeros((), device=z.device)
+            earlier = self.policies.means(z) if c is None else self.policies.means(z, c)
+            seen["earlier"] = earlier
+            return diversity_loss(mu, earlier, pretrain_policy_std(self.cfg), pt.alpha, sign=pt.diversity_sign)
         metrics.update(self.learner.update(batch, reward=reward, head=head, cond=cond, policy_extra_loss=extra))
+        # how the live policy sits: the share of saturated actions, the squared distance to each earlier policy's mean
+        metrics["pi_saturated"] = (seen["mu"].abs() > 0.95).float().mean().item()
+        if "earlier" in seen:
+            metrics["pi_dist_earlier"] = (seen["mu"] - seen["earlier"].float()).pow(2).sum(-1).mean().item()
         return metrics
     return self.learner.update(batch, head=self.head, cond=cond)
 
@@ -193,15 +208,20 @@ def phase_at(cfg: Config, frame: int) -> int:
     return min(frame // T, cfg.model.num_heads - 1)
 
 def begin_phase(self: Agent, h: int):
-    "Freeze the current policy into the ensemble and make the live policy phase `h`'s."
-    while self.phase < h:
-        self.policies.add(self.model.policy)
-        self.phase += 1
+    "Enter phase `h`: copy the live policy into the set S as `pretrain.phase_policy` says, make `h` the current head."
+    start = self.cfg.pretrain.phase_policy == "start"
+    while True:
+        held = self.phase + 1 if start else self.phase  # |S| during phase `self.phase`
+        if len(self.policies) < held: self.policies.add(self.model.policy)  # Alg. 1: "Initialize pi^h with the weights of pi"
+        elif self.phase < h: self.phase += 1
+        else: break
     self.head = self.phase
 
 def phase_policies(self: Agent) -> list[dict]:
-    "State dicts of the policies of phases 0..phase (the frozen ones, then the live one)."
-    return [copy.deepcopy(p.state_dict()) for p in self.policies.members] + [copy.deepcopy(self.model.policy.state_dict())]
+    "State dicts of the policies of phases 0..phase, policy h for head h (start: the copies in S; end: S, then the live one)."
+    members = [copy.deepcopy(p.state_dict()) for p in self.policies.members]
+    if self.cfg.pretrain.phase_policy == "start": return members
+    return members + [copy.deepcopy(self.model.policy.state_dict())]
 
 Agent.begin_phase, Agent.phase_policies = begin_phase, phase_policies
 

@@ -88,6 +88,11 @@ class PretrainConfig:
     alpha: float = 0.1  # diversity strength
     diversity_sign: int = 1  # +1: push policy h away from the earlier policies (the paper's stated intent); -1: the equation as printed
     diversity_states: str = "data"  # data: Eq. 5's s ~ D, the batch's B sampled states; rollout: all H+1 rollout latents of the batch
+    policy_std: float = 0.2  # the policies' Gaussian std in pre-training: acting, TD target, actor update and the KL (URLB's DDPG: 0.2, clip model.policy_noise_clip); 0: model.policy_noise
+    q_scale: str = "running"  # running: the actor's Q term divided by a running (p95 - p5) spread of Q, so alpha * KL meets it at the same order; none: raw Q (the paper's Eq. 5 as printed)
+    q_scale_tau: float = 0.01  # EMA rate of the running Q spread (TD-MPC2's RunningScale)
+    phase_policy: str = "start"  # start: Alg. 1, policy h is the live policy copied at the start of phase h (S holds the initial one); end: the live policy at the end of phase h
+    head_training: str = "phase"  # phase: Alg. 1, the model updates with head h during phase h; tag: every sample trains the head of the phase that collected it
 
 @dataclass
 class FinetuneConfig:
@@ -189,11 +194,11 @@ _POSITIVE_INT = {"model": ["latent_dim", "latent_dim_humanoid", "enc_dim", "mlp_
 _NONNEG_INT = {"model": ["shared_layers"], "env": ["action_repeat", "episode_frames"], "planner": ["horizon_schedule_frames", "std_schedule_frames"],
                "train": ["seed_frames", "threads"], "pretrain": ["seed_frames"], "finetune": ["head_selection_frames"],
                "ddpg": ["seed_frames"]}
-_UNIT = {"model": ["rho", "gamma", "tau"], "planner": ["policy_fraction", "momentum"], "ddpg": ["tau", "gamma"]}
+_UNIT = {"model": ["rho", "gamma", "tau"], "pretrain": ["q_scale_tau"], "planner": ["policy_fraction", "momentum"], "ddpg": ["tau", "gamma"]}
 _POSITIVE = {"model": ["grad_clip", "lr_pretrain", "lr_finetune"], "planner": ["temperature", "min_std", "max_std"],
              "explore": ["cic_temperature", "lr"], "ddpg": ["lr", "std"]}
 _NONNEG = {"model": ["reward_coef", "consistency_coef", "value_coef", "policy_noise", "policy_noise_clip"],
-           "pretrain": ["alpha"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
+           "pretrain": ["alpha", "policy_std"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
 
 def _check(ok, key, msg):
     if not ok: raise ConfigError(f"{key}: {msg}")
@@ -225,8 +230,11 @@ def validate(cfg: Config) -> Config:
     _check(p.min_std <= p.max_std, "planner.min_std", f"must be <= planner.max_std ({p.max_std}), got {p.min_std}")
     _check(cfg.ddpg.intrinsic_transition in ("nstep", "step"), "ddpg.intrinsic_transition",
            f"must be nstep or step, got {cfg.ddpg.intrinsic_transition!r}")
-    _check(cfg.pretrain.diversity_states in ("data", "rollout"), "pretrain.diversity_states",
-           f"must be data or rollout, got {cfg.pretrain.diversity_states!r}")
+    for key, v, ok in (("diversity_states", cfg.pretrain.diversity_states, ("data", "rollout")),
+                       ("q_scale", cfg.pretrain.q_scale, ("running", "none")),
+                       ("phase_policy", cfg.pretrain.phase_policy, ("start", "end")),
+                       ("head_training", cfg.pretrain.head_training, ("phase", "tag"))):
+        _check(v in ok, f"pretrain.{key}", f"must be one of {ok}, got {v!r}")
     _check(cfg.pretrain.diversity_sign in (1, -1), "pretrain.diversity_sign", f"must be +1 or -1, got {cfg.pretrain.diversity_sign!r}")
     snaps = tuple(cfg.pretrain.snapshot_frames)
     _check(all(isinstance(s, int) and s > 0 for s in snaps) and list(snaps) == sorted(snaps), "pretrain.snapshot_frames",

@@ -17,7 +17,7 @@ from .multihead import MultiHeadDynamics, check_heads
 from .buffer import Batch
 
 # %% auto #0
-__all__ = ['Policy', 'TOLD', 'TOLDLearner']
+__all__ = ['Policy', 'TOLD', 'RunningScale', 'TOLDLearner']
 
 # %% ../nbs/04_told.ipynb #418e859e
 def _cat_cond(z: torch.Tensor, cond: torch.Tensor | None, cond_dim: int) -> torch.Tensor:
@@ -120,6 +120,20 @@ def _cond_steps(cond: torch.Tensor | None, H: int) -> torch.Tensor | None:
     if cond.dim() == 1: cond = cond[None]
     return cond.expand(H + 1, *cond.shape)
 
+class RunningScale:
+    "Running spread of a quantity: EMA of its 95th minus 5th percentile over a batch, floored (TD-MPC2's idea, floor 1e-3 not 1)."
+    def __init__(self, tau: float = 0.01, # EMA rate
+                 floor: float = 1e-3, # smallest scale (TD-MPC2 floors at 1, which never scales a small Q up)
+                ):
+        self.tau, self.floor, self.value = tau, floor, torch.ones(())
+
+    @torch.no_grad()
+    def update(self, x: torch.Tensor) -> torch.Tensor:
+        "Fold the spread of `x` into the running value; return the value."
+        q = torch.quantile(x.detach().float().flatten(), torch.tensor([0.05, 0.95], device=x.device))
+        self.value = self.value.to(x.device).lerp(torch.clamp(q[1] - q[0], min=self.floor), self.tau)
+        return self.value
+
 class TOLDLearner:
     "Optimises a `TOLD`: the TOLD loss on the model (not the policy), the policy loss on the policy, the EMA target."
     def __init__(self, model: TOLD, # the online model (updated in place)
@@ -129,6 +143,8 @@ class TOLDLearner:
                  precision: str = "fp32", # fp32 | bf16: the forward passes' autocast (`euclid_nb.nets.autocast`)
                 ):
         self.model, self.cfg, self.precision = model, cfg, precision
+        self.policy_std = cfg.policy_noise  # the policy's noise in the TD target and the actor update (EUCLID PT: pretrain.policy_std)
+        self.q_scale: RunningScale | None = None  # set: the actor's Q term is divided by the running spread of Q
         self.target = copy.deepcopy(model).requires_grad_(False)
         self.pi_params = list(model.policy.parameters())
         pi_ids = {id(p) for p in self.pi_params}
@@ -171,7 +187,7 @@ class TOLDLearner:
             with torch.no_grad():
                 z_target = tgt.encode(batch.obs[1:])  # consistency targets h_-(s_{t+1})
                 z_next = m.encode(batch.obs[1:])  # TD-MPC: online encoder + online (noisy) policy + target Q
-                a_next = m.pi(z_next, cfg.policy_noise, c_next, generator=self.generator)
+                a_next = m.pi(z_next, self.policy_std, c_next, generator=self.generator)
                 y = r + cfg.gamma * torch.min(*tgt.Q(z_next, a_next, c_next)).float()  # [H, B]
             z = m.encode(batch.obs[0])
             z_roll = [z]
@@ -205,8 +221,9 @@ class TOLDLearner:
         zs = zs.detach().to(self.device)
         cond = _cond_steps(None if cond is None else cond.to(self.device), zs.shape[0] - 1)
         with autocast(self.precision, self.device):
-            a = m.pi(zs, cfg.policy_noise, cond, generator=self.generator)
+            a = m.pi(zs, self.policy_std, cond, generator=self.generator)
             q = torch.min(*m.Q(zs, a, cond)).float()
+            if self.q_scale is not None: q = q / self.q_scale.update(q)
             extra = torch.as_tensor(policy_extra_loss(zs) if policy_extra_loss is not None else 0.0, device=self.device).float()
         w = cfg.rho ** torch.arange(zs.shape[0], device=self.device, dtype=zs.dtype)
         q_loss = (-q.mean(1) * w).sum()
@@ -214,7 +231,9 @@ class TOLDLearner:
         (q_loss + extra).backward(inputs=self.pi_params)  # gradients reach the policy only: Q, encoder etc. untouched
         grad_norm = torch.nn.utils.clip_grad_norm_(self.pi_params, cfg.grad_clip)
         self.pi_optim.step()
-        return {"pi_loss": q_loss.detach(), "pi_extra_loss": extra.detach(), "pi_grad_norm": grad_norm}
+        out = {"pi_loss": q_loss.detach(), "pi_extra_loss": extra.detach(), "pi_grad_norm": grad_norm}
+        if self.q_scale is not None: out["pi_q_scale"] = self.q_scale.value.clone()
+        return out
 
     @torch.no_grad()
     def update_target(self):
@@ -236,11 +255,14 @@ class TOLDLearner:
 
     def state_dict(self) -> dict:
         "Model, target, both optimisers, the update counter and the noise RNG state."
-        return {"model": self.model.state_dict(), "target": self.target.state_dict(), "optim": self.optim.state_dict(),
-                "pi_optim": self.pi_optim.state_dict(), "updates": self.updates, "rng": self.generator.get_state()}
+        sd = {"model": self.model.state_dict(), "target": self.target.state_dict(), "optim": self.optim.state_dict(),
+              "pi_optim": self.pi_optim.state_dict(), "updates": self.updates, "rng": self.generator.get_state()}
+        if self.q_scale is not None: sd["q_scale"] = self.q_scale.value.clone()
+        return sd
 
     def load_state_dict(self, sd: dict):
         "Restore `state_dict()` (the model is loaded in place)."
         self.model.load_state_dict(sd["model"]); self.target.load_state_dict(sd["target"])
         self.optim.load_state_dict(sd["optim"]); self.pi_optim.load_state_dict(sd["pi_optim"])
         self.updates = int(sd["updates"]); self.generator.set_state(sd["rng"].cpu())
+        if self.q_scale is not None and "q_scale" in sd: self.q_scale.value = sd["q_scale"].clone()
