@@ -55,7 +55,8 @@ class PlannerConfig:
     iterations: int = 6
     horizon: int = 5  # L
     num_samples: int = 512  # N, Gaussian action sequences
-    policy_fraction: float = 0.05  # N_pi = round(policy_fraction * N)
+    policy_fraction: float = 0.05  # N_pi = int(policy_fraction * N) (TD-MPC)
+    terminal_noise: bool = True  # the terminal value's action is pi(z_L) with min_std noise (TD-MPC's code); False: the mean action
     num_elites: int = 64  # the table's "12" is unclear; TD-MPC's 64
     temperature: float = 0.5
     momentum: float = 0.1  # mu <- momentum * old + (1 - momentum) * new
@@ -225,7 +226,7 @@ def validate(cfg: Config) -> Config:
                 _check(test(v), f"{sec}.{k}", f"must be {what}, got {v!r}")
     p, m = cfg.planner, cfg.model
     _check(m.shared_layers <= 2, "model.shared_layers", f"must be 0, 1 or 2 (the dynamics MLP has 2 hidden layers), got {m.shared_layers}")
-    _check(p.num_elites <= p.num_samples + round(p.policy_fraction * p.num_samples), "planner.num_elites",
+    _check(p.num_elites <= p.num_samples + int(p.policy_fraction * p.num_samples), "planner.num_elites",
            f"must be <= the number of trajectories ({p.num_samples} + policy ones), got {p.num_elites}")
     _check(p.min_std <= p.max_std, "planner.min_std", f"must be <= planner.max_std ({p.max_std}), got {p.min_std}")
     _check(cfg.ddpg.intrinsic_transition in ("nstep", "step"), "ddpg.intrinsic_transition",

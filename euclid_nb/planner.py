@@ -57,6 +57,7 @@ def estimate_value(model, # world model with `next`, `reward`, `Q`, `pi`
                    gamma: float = 0.99, # discount
                    head: int = 0, # dynamics head
                    cond: torch.Tensor | None = None, # policy/critic conditioning `[N, c]`
+                   terminal_std: float = 0.0, # noise of the terminal action pi(z_L) (TD-MPC: min_std); 0: the mean action
                   ) -> torch.Tensor:
     "Value `sum_t gamma^t R(z_t, a_t) + gamma^L min(Q1, Q2)(z_L, pi(z_L))` of each of the N sequences: `[N]`."
     N, G, discount = z.shape[0], 0.0, 1.0
@@ -64,7 +65,7 @@ def estimate_value(model, # world model with `next`, `reward`, `Q`, `pi`
         G = G + discount * model.reward(z, actions[t]).reshape(N)
         z = model.next(z, actions[t], head)
         discount *= gamma
-    q1, q2 = _q(model, z, _pi(model, z, 0.0, cond), cond)
+    q1, q2 = _q(model, z, _pi(model, z, terminal_std, cond), cond)
     return G + discount * torch.min(q1.reshape(N), q2.reshape(N))
 
 # %% ../nbs/08_planner.ipynb #2cc158b1
@@ -104,8 +105,8 @@ class Planner:
 
     @property
     def num_pi(self) -> int:
-        "N_pi, the number of policy trajectories per latent."
-        return int(round(self.cfg.policy_fraction * self.cfg.num_samples))
+        "N_pi, the number of policy trajectories per latent: int(policy_fraction * N), as TD-MPC (512 samples: 25)."
+        return int(self.cfg.policy_fraction * self.cfg.num_samples)
 
     def horizon(self, frame: int = 0) -> int:
         "Planning horizon at `frame` (grows 1 -> L when `cfg.horizon_schedule_frames` > 0)."
@@ -167,7 +168,8 @@ class Planner:
         for _ in range(c.iterations):
             actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
             if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
-            value = estimate_value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all).view(B, M).to(dt)
+            value = estimate_value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
+                                   min_std if c.terminal_noise else 0.0).view(B, M).to(dt)
             value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
             elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max
             elite = actions.gather(2, idx.view(1, B, k, 1).expand(L, B, k, A))  # [L, B, k, A]
