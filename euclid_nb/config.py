@@ -141,6 +141,7 @@ class DDPGConfig:
     intrinsic_transition: str = "nstep"  # pre-training reward. nstep (URLB): r_int(s_t, a_t, s_{t+n}) stands for the whole n-step reward; step: sum_k gamma^k r_int(s_{t+k}, a_{t+k}, s_{t+k+1})
     apt_icm: bool = True  # APT: kNN on an ICM-trained representation of width explore.apt_rep_dim (URLB's APT); False: on raw observations
     finetune_critic_heads: bool = False  # fine-tuning copies the critic trunk (URLB's init_critic); True: the twin Q heads too
+    finetune_target: str = "fresh"  # fresh: the target critic keeps its fresh weights at fine-tuning (URLB's init_from); copy: it starts as the loaded critic
 
 # %% ../nbs/00_config.ipynb #46695819
 METHODS = ("tdmpc", "euclid", "ddpg")
@@ -229,6 +230,7 @@ def validate(cfg: Config) -> Config:
     _check(p.num_elites <= p.num_samples + int(p.policy_fraction * p.num_samples), "planner.num_elites",
            f"must be <= the number of trajectories ({p.num_samples} + policy ones), got {p.num_elites}")
     _check(p.min_std <= p.max_std, "planner.min_std", f"must be <= planner.max_std ({p.max_std}), got {p.min_std}")
+    _check(cfg.ddpg.finetune_target in ("fresh", "copy"), "ddpg.finetune_target", f"must be fresh or copy, got {cfg.ddpg.finetune_target!r}")
     _check(cfg.ddpg.intrinsic_transition in ("nstep", "step"), "ddpg.intrinsic_transition",
            f"must be nstep or step, got {cfg.ddpg.intrinsic_transition!r}")
     for key, v, ok in (("diversity_states", cfg.pretrain.diversity_states, ("data", "rollout")),

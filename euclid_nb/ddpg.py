@@ -409,7 +409,8 @@ def finetune_ddpg_agent(snap: dict, # a DDPG snapshot (validated here if its con
         for k in own:
             if k.startswith("trunk.") or cfg.ddpg.finetune_critic_heads: own[k] = snap["critic"][k].clone()
         agent.critic.load_state_dict(own)
-    agent.critic_target.load_state_dict(agent.critic.state_dict())
+    if cfg.ddpg.finetune_target == "copy": agent.critic_target.load_state_dict(agent.critic.state_dict())
+    # URLB (default "fresh"): init_from copies into critic.trunk only; the target keeps the fresh critic it was made from
     if agent.explore is not None:
         if snap["explore"] is not None:
             _check_shapes(agent.explore, snap["explore"], "snapshot explore")
