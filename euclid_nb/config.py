@@ -104,6 +104,7 @@ class FinetuneConfig:
     reuse_reward: bool = True
     reuse_actor: bool = True
     reuse_critic: bool = True
+    skill_resampling: str = "auto"  # DIAYN fine-tuning: resample (URLB redraws a skill every explore.skill_every_steps) | fixed (skill 0) | auto: resample for ddpg, fixed for EUCLID
 
 @dataclass
 class ExploreConfig:
@@ -236,8 +237,9 @@ def validate(cfg: Config) -> Config:
     for key, v, ok in (("diversity_states", cfg.pretrain.diversity_states, ("data", "rollout")),
                        ("q_scale", cfg.pretrain.q_scale, ("running", "none")),
                        ("phase_policy", cfg.pretrain.phase_policy, ("start", "end")),
-                       ("head_training", cfg.pretrain.head_training, ("phase", "tag"))):
-        _check(v in ok, f"pretrain.{key}", f"must be one of {ok}, got {v!r}")
+                       ("head_training", cfg.pretrain.head_training, ("phase", "tag")),
+                       ("skill_resampling", cfg.finetune.skill_resampling, ("auto", "resample", "fixed"))):
+        _check(v in ok, f"{'finetune' if key == 'skill_resampling' else 'pretrain'}.{key}", f"must be one of {ok}, got {v!r}")
     _check(cfg.pretrain.diversity_sign in (1, -1), "pretrain.diversity_sign", f"must be +1 or -1, got {cfg.pretrain.diversity_sign!r}")
     snaps = tuple(cfg.pretrain.snapshot_frames)
     _check(all(isinstance(s, int) and s > 0 for s in snaps) and list(snaps) == sorted(snaps), "pretrain.snapshot_frames",

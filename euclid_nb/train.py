@@ -216,6 +216,8 @@ def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env,
     bar = tqdm(total=budget, initial=min(st.frame, budget), unit="frame", disable=not progress,
                desc=f"{cfg.method} {mode} {task} s{cfg.seed}", dynamic_ncols=True)
     t0, last_ckpt = time.time() - st.wall_s, st.frame
+    resamples_skill = mode == "pretrain" or (mode == "finetune" and cfg.explore.method == "diayn" and
+        (cfg.finetune.skill_resampling == "resample" or (cfg.finetune.skill_resampling == "auto" and cfg.method == "ddpg")))
     metrics_sum, n_upd = {}, 0
 
     def do_eval():
@@ -247,7 +249,7 @@ def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env,
             ep_return, ep_task_reward, ep_t0, ep_f0 = 0.0, 0.0, time.time(), st.frame
             metrics_sum, n_upd = {}, 0
             for step in range(steps_per_ep):
-                if agent.explore is not None and agent.skill_dim and mode == "pretrain" and step % cfg.explore.skill_every_steps == 0:
+                if agent.explore is not None and agent.skill_dim and resamples_skill and step % cfg.explore.skill_every_steps == 0:
                     agent.skill = agent.explore.sample_skill(1)[0].to(device)
                 a = agent.act(ts.observation, eval_mode=selecting, frame=st.frame, random=st.frame < agent.random_frames)
                 ts = env.step(a)

@@ -103,3 +103,17 @@ def test_cuda(method, tmp_path):
     ft = finetune_ddpg_agent(load_ddpg_snapshot(tmp_path / "s.pt"), cfg, device=dev)
     assert next(ft.actor.parameters()).is_cuda
     assert ft.act(np.zeros(6)).shape == (2,)
+
+@pytest.mark.parametrize("setting,resampled", [("auto", True), ("fixed", False)])
+def test_diayn_finetuning_redraws_skills_as_urlb(tmp_path, monkeypatch, setting, resampled):
+    "URLB's DIAYN fine-tuning redraws a skill every 50 steps (`finetune.skill_resampling=auto` for DDPG); `fixed` keeps skill 0."
+    from euclid_nb.train import run
+    from euclid_nb.intrinsic import DIAYN
+    pcfg = make_config("smoke", "explore.method=diayn", method="ddpg", domain="walker")
+    run(pcfg, tmp_path / "pt", mode="pretrain", progress=False)
+    calls = []
+    real = DIAYN.sample_skill
+    monkeypatch.setattr(DIAYN, "sample_skill", lambda self, *a, **k: calls.append(1) or real(self, *a, **k))
+    fcfg = make_config("smoke", "explore.method=diayn", f"finetune.skill_resampling={setting}", method="ddpg", task="walker_walk")
+    run(fcfg, tmp_path / "ft", mode="finetune", snapshot=tmp_path / "pt" / "snapshot_400.pt", progress=False)
+    assert bool(calls) == resampled, len(calls)
