@@ -165,9 +165,16 @@ def _intrinsic(self: Agent, batch):
     skill = batch.extras["skill"] if "skill" in batch.extras else None
     first = Transitions(obs=z[0], action=batch.action[0], next_obs=z[1], skill=None if skill is None else skill[0])
     metrics = {f"explore_{k}": v for k, v in self.explore.update(first).items()}  # URLB: one step on the batch
-    tr = Transitions(obs=z[:-1].flatten(0, 1), action=batch.action.flatten(0, 1), next_obs=z[1:].flatten(0, 1),
-                     skill=None if skill is None else skill.flatten(0, 1))
-    with torch.no_grad(): r = self.explore.reward(tr).view(H, B)
+    with torch.no_grad():
+        if getattr(self.explore, "batch_relative", False) and self.cfg.explore.knn_per_step:
+            # kNN rewards (APT, CIC): each step's B transitions are one set of independent samples, as URLB's batch;
+            # pooled over the window, a latent's nearest neighbours would be its own window's adjacent latents
+            r = torch.stack([self.explore.reward(Transitions(obs=z[t], action=batch.action[t], next_obs=z[t + 1],
+                                                             skill=None if skill is None else skill[t])) for t in range(H)])
+        else:
+            tr = Transitions(obs=z[:-1].flatten(0, 1), action=batch.action.flatten(0, 1), next_obs=z[1:].flatten(0, 1),
+                             skill=None if skill is None else skill.flatten(0, 1))
+            r = self.explore.reward(tr).view(H, B)
     metrics["intrinsic_reward"] = r.mean().item()
     return r, metrics
 

@@ -113,7 +113,8 @@ class ExploreConfig:
     ensemble_size: int = 5  # Disagreement
     forward_dim: int = 1024  # Disagreement forward-net width
     apt_k: int = 12
-    apt_knn_rms: bool = False  # divide APT's kNN distances by their running mean (URLB's APT: true); EUCLID's formula has none
+    apt_knn_rms: bool = False  # divide APT's kNN distances by their running mean (URLB's icm_apt.yaml: false; CIC's: true); EUCLID's formula has none
+    knn_per_step: bool = True  # EUCLID's APT/CIC: the kNN set is each window step's B samples (URLB's independent batch); False: all H x B latents pooled
     apt_rep_dim: int = 1024  # APT representation width (model-free agents)
     diayn_skill_dim: int = 16
     skill_every_steps: int = 50  # skill resampling period (agent steps)

@@ -173,6 +173,7 @@ def particle_entropy(rep: torch.Tensor, # `[B, D]` features
 # %% ../nbs/07_intrinsic.ipynb #1eee7f1f
 class APT(IntrinsicReward):
     "Particle-based entropy of the next-state features; no network of its own (EUCLID: its encoder's latent)."
+    batch_relative = True  # a sample's reward depends on the rest of its batch (its k nearest neighbours)
     def __init__(self, feat_dim: int, action_dim: int, cfg: ExploreConfig):
         super().__init__(feat_dim, action_dim, cfg)
         self.k = cfg.apt_k
@@ -217,6 +218,7 @@ class DIAYN(IntrinsicReward):
 # %% ../nbs/07_intrinsic.ipynb #91093df2
 class CIC(IntrinsicReward):
     "Contrastive skill/transition embeddings (CPC loss); reward = normalised particle entropy of the state embedding."
+    batch_relative = True  # a sample's reward depends on the rest of its batch (its k nearest neighbours)
     def __init__(self, feat_dim: int, action_dim: int, cfg: ExploreConfig):
         super().__init__(feat_dim, action_dim, cfg)
         S, H = cfg.cic_skill_dim, cfg.cic_hidden
