@@ -17,7 +17,11 @@ __all__ = ['run_label', 'load_runs', 'summarize', 'expert_normalized', 'plot_cur
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
-    "Human name of a run's method, e.g. 'EUCLID (disagreement)' or 'TD-MPC (scratch)'."
+    "Human name of a run's method, e.g. 'EUCLID (disagreement)' or 'TD-MPC (scratch)'; ' [bf16]' when its updates ran in bf16."
+    prec = (cfg.get("resolved_precision") or {}).get("train") or (cfg.get("train") or {}).get("precision", "fp32")
+    return _method_label(cfg) + (" [bf16]" if prec == "bf16" else "")
+
+def _method_label(cfg: dict) -> str:
     if cfg.get("method") == "tdmpc": return "TD-MPC (scratch)"
     if cfg.get("method") == "ddpg":
         return "DDPG (scratch)" if cfg.get("mode") == "scratch" else f"DDPG + {cfg['explore']['method']}"

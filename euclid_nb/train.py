@@ -188,6 +188,7 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
     extras = {"skill": agent.skill_dim} if agent.skill_dim else None
     buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=extras)
     extra = {"mode": mode, **({"snapshot": snapshot_ref(snapshot, out)} if snapshot else {})}
+    if hasattr(agent, "precision"): extra["resolved_precision"] = {"train": agent.precision, "planner": agent.planner.precision}
     with open_run_dir(out):
         prepare_run_dir(out, cfg, extra)
         done = finished(out)
