@@ -199,12 +199,15 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
             seen["earlier"] = earlier
             return diversity_loss(mu, earlier, pretrain_policy_std(self.cfg), pt.alpha, sign=pt.diversity_sign)
         metrics.update(self.learner.update(batch, reward=reward, head=head, cond=cond, policy_extra_loss=extra))
+        if batch.weight is not None: buffer.update_priorities(batch.index, self.learner.last_priority)
         # how the live policy sits: the share of saturated actions, the squared distance to each earlier policy's mean
         metrics["pi_saturated"] = (seen["mu"].abs() > 0.95).float().mean().item()
         if "earlier" in seen:
             metrics["pi_dist_earlier"] = (seen["mu"] - seen["earlier"].float()).pow(2).sum(-1).mean().item()
         return metrics
-    return self.learner.update(batch, head=self.head, cond=cond)
+    metrics = self.learner.update(batch, head=self.head, cond=cond)
+    if batch.weight is not None: buffer.update_priorities(batch.index, self.learner.last_priority)
+    return metrics
 
 Agent.update = update
 

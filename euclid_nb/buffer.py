@@ -25,6 +25,8 @@ class Batch:
     reward: torch.Tensor  # [H, B]
     tag: torch.Tensor  # [B] long: the tag of each window's first transition
     extras: dict[str, torch.Tensor] = field(default_factory=dict)  # name -> [H, B, dim]
+    index: torch.Tensor | None = None  # [B] start slots (prioritized replay: where the new priorities go)
+    weight: torch.Tensor | None = None  # [B] importance weights of prioritized replay (None: uniform sampling)
 
     @property
     def horizon(self) -> int: return self.action.shape[0]
@@ -33,8 +35,9 @@ class Batch:
 
     def to(self, device) -> "Batch":
         "A copy with every tensor on `device`."
+        mv = lambda x: None if x is None else x.to(device)
         return Batch(self.obs.to(device), self.action.to(device), self.reward.to(device), self.tag.to(device),
-                     {k: v.to(device) for k, v in self.extras.items()})
+                     {k: v.to(device) for k, v in self.extras.items()}, mv(self.index), mv(self.weight))
 
 # %% ../nbs/02_buffer.ipynb #3b670f6c
 def _as_vec(x, dim: int, name: str) -> torch.Tensor:
@@ -67,6 +70,8 @@ class ReplayBuffer:
                  capacity: int, # transitions kept; the oldest are overwritten first
                  device: str | torch.device = "cpu", # where the storage (and every sampled batch) lives
                  extras: dict[str, int] | None = None, # extra per-transition vectors, name -> dim (e.g. {"skill": 16})
+                 per_alpha: float = 0.0, # prioritized replay (TD-MPC: 0.6): P(window) ~ priority^alpha; 0: uniform
+                 per_beta: float = 0.4, # importance-weight exponent of prioritized replay (TD-MPC: 0.4)
                 ):
         if capacity < 1: raise ValueError(f"capacity must be >= 1, got {capacity}")
         self.obs_dim, self.action_dim, self.capacity = int(obs_dim), int(action_dim), int(capacity)
@@ -83,6 +88,9 @@ class ReplayBuffer:
         self._ep = torch.full((C,), -1, dtype=torch.long, device=dev)  # episode id; -1: never written
         self._step = torch.zeros(C, dtype=torch.long, device=dev)  # step within the episode
         self._extras = {k: torch.zeros(C, d, dtype=f32, device=dev) for k, d in self.extras_dims.items()}
+        self.per_alpha, self.per_beta = float(per_alpha), float(per_beta)
+        self._prio = torch.ones(C, dtype=f32, device=dev)  # priority of the window starting at each slot
+        self._max_prio = 1.0  # new transitions get the largest priority seen (TD-MPC)
         self._total = 0  # transitions ever added
         self._next_ep = 0  # id the next episode gets at its first transition
         self._cur_ep = -1  # id of the episode being written (-1 before its first transition)
@@ -124,6 +132,7 @@ class ReplayBuffer:
         self._obs[i] = self._last_obs.to(dev); self._next_obs[i] = o2.to(dev); self._action[i] = a.to(dev)
         self._reward[i] = r; self._tag[i] = int(tag); self._ep[i] = self._cur_ep; self._step[i] = self._t
         for k, v in ex.items(): self._extras[k][i] = v.to(dev)
+        self._prio[i] = self._max_prio
         self._last_obs, self._t, self._total = o2, self._t + 1, self._total + 1
 
     @property
@@ -199,22 +208,43 @@ class ReplayBuffer:
         if batch_size < 1: raise ValueError(f"batch_size must be >= 1, got {batch_size}")
         tg = self._tags_tensor(tags)
         if len(self) < horizon: raise ValueError(self._not_enough(horizon, tg))
-        start = self._start_slots(batch_size, horizon, tg, generator)
+        weight = None
+        if self.per_alpha > 0: start, weight = self._prioritized_slots(batch_size, horizon, tg, generator)
+        else: start = self._start_slots(batch_size, horizon, tg, generator)
         slots = ((start[None, :] + torch.arange(horizon, device=self.device)[:, None]) % self.capacity).reshape(-1)
         take = lambda x: x.index_select(0, slots).view(horizon, batch_size, *x.shape[1:])
         obs = torch.cat([self._obs.index_select(0, start)[None], take(self._next_obs)], 0)
         return Batch(obs, take(self._action), take(self._reward), self._tag.index_select(0, start),
-                     {k: take(v) for k, v in self._extras.items()})
+                     {k: take(v) for k, v in self._extras.items()}, start, weight)
+
+    def _prioritized_slots(self, batch_size: int, horizon: int, tags, generator) -> tuple[torch.Tensor, torch.Tensor]:
+        "Start slots drawn with P ~ priority^alpha over the valid windows, and their normalised importance weights."
+        valid = self._valid_all(horizon, tags)
+        if not valid.any(): raise ValueError(self._not_enough(horizon, tags))
+        p = torch.where(valid, self._prio[:len(self)] ** self.per_alpha, torch.zeros((), device=self.device))
+        p = p / p.sum()
+        dev = generator.device if generator is not None else self.device
+        start = torch.multinomial(p.to(dev), batch_size, replacement=True, generator=generator).to(self.device)
+        w = (valid.sum() * p[start]) ** (-self.per_beta)
+        return start, w / w.max()
+
+    def update_priorities(self, index: torch.Tensor, # [B] start slots (`Batch.index`)
+                          priority: torch.Tensor, # [B] new priorities (TD-MPC: the rho-weighted L1 TD errors)
+                         ):
+        "Set the priorities of sampled windows (prioritized replay)."
+        pr = priority.detach().float().to(self.device).clamp_min(0) + 1e-6
+        self._prio[index.to(self.device)] = pr
+        self._max_prio = max(self._max_prio, float(pr.max()))
 
     # -- saving --
-    _FIELDS = ("obs", "next_obs", "action", "reward", "tag", "ep", "step")
+    _FIELDS = ("obs", "next_obs", "action", "reward", "tag", "ep", "step", "prio")
 
     def state_dict(self) -> dict:
         "Tensors and ints only: `torch.save` / `torch.load(weights_only=True)` round-trips it."
         n = len(self)
         return {"obs_dim": self.obs_dim, "action_dim": self.action_dim, "capacity": self.capacity,
                 "extras_dims": dict(self.extras_dims), "total": self._total, "next_ep": self._next_ep,
-                "cur_ep": self._cur_ep, "t": self._t, "has_last_obs": int(self._last_obs is not None),
+                "cur_ep": self._cur_ep, "t": self._t, "has_last_obs": int(self._last_obs is not None), "max_prio": self._max_prio,
                 "last_obs": self._last_obs.clone() if self._last_obs is not None else torch.zeros(self.obs_dim),
                 "data": {k: getattr(self, "_" + k)[:n].clone() for k in self._FIELDS},
                 "extras": {k: v[:n].clone() for k, v in self._extras.items()}}
@@ -226,6 +256,7 @@ class ReplayBuffer:
         if mine != theirs: raise ValueError(f"buffer layout (obs_dim, action_dim, capacity, extras) {theirs} != this buffer's {mine}")
         n = min(int(sd["total"]), self.capacity)
         self._ep.fill_(-1)
+        self._prio.fill_(1.0); self._max_prio = float(sd.get("max_prio", 1.0))  # older states: uniform priorities
         for k, v in sd["data"].items(): getattr(self, "_" + k)[:n] = v.to(self.device)
         for k, v in sd["extras"].items(): self._extras[k][:n] = v.to(self.device)
         self._total, self._next_ep, self._cur_ep, self._t = int(sd["total"]), int(sd["next_ep"]), int(sd["cur_ep"]), int(sd["t"])

@@ -48,6 +48,8 @@ class ModelConfig:
     policy_noise: float = 0.05  # fixed std of the policy's exploration noise (TD-MPC)
     policy_noise_clip: float = 0.3
     buffer_capacity: int = 1_000_000  # transitions
+    per_alpha: float = 0.0  # prioritized replay of windows, P ~ priority^alpha (TD-MPC: 0.6); 0: uniform (EUCLID Table 5 lists none)
+    per_beta: float = 0.4  # importance-weight exponent of prioritized replay (TD-MPC: 0.4)
 
 @dataclass
 class PlannerConfig:
@@ -198,7 +200,7 @@ _POSITIVE_INT = {"model": ["latent_dim", "latent_dim_humanoid", "enc_dim", "mlp_
 _NONNEG_INT = {"model": ["shared_layers"], "env": ["action_repeat", "episode_frames"], "planner": ["horizon_schedule_frames", "std_schedule_frames"],
                "train": ["seed_frames", "threads"], "pretrain": ["seed_frames"], "finetune": ["head_selection_frames"],
                "ddpg": ["seed_frames"]}
-_UNIT = {"model": ["rho", "gamma", "tau"], "pretrain": ["q_scale_tau"], "planner": ["policy_fraction", "momentum"], "ddpg": ["tau", "gamma"]}
+_UNIT = {"model": ["rho", "gamma", "tau", "per_alpha", "per_beta"], "pretrain": ["q_scale_tau"], "planner": ["policy_fraction", "momentum"], "ddpg": ["tau", "gamma"]}
 _POSITIVE = {"model": ["grad_clip", "lr_pretrain", "lr_finetune"], "planner": ["temperature", "min_std", "max_std"],
              "explore": ["cic_temperature", "lr"], "ddpg": ["lr", "std"]}
 _NONNEG = {"model": ["reward_coef", "consistency_coef", "value_coef", "policy_noise", "policy_noise_clip"],

@@ -145,6 +145,7 @@ class TOLDLearner:
         self.model, self.cfg, self.precision = model, cfg, precision
         self.policy_std = cfg.policy_noise  # the policy's noise in the TD target and the actor update (EUCLID PT: pretrain.policy_std)
         self.q_scale: RunningScale | None = None  # set: the actor's Q term is divided by the running spread of Q
+        self.last_priority: torch.Tensor | None = None  # prioritized replay: the last batch's new priorities [B]
         self.target = copy.deepcopy(model).requires_grad_(False)
         self.pi_params = list(model.policy.parameters())
         pi_ids = {id(p) for p in self.pi_params}
@@ -202,7 +203,11 @@ class TOLDLearner:
         val = (w * ((q1 - y).pow(2) + (q2 - y).pow(2))).sum(0)
         zs = z_roll.detach()
         total = (cfg.consistency_coef * cons.clamp(max=1e4) + cfg.reward_coef * rew.clamp(max=1e4)
-                 + cfg.value_coef * val.clamp(max=1e4)).mean()
+                 + cfg.value_coef * val.clamp(max=1e4))  # [B]
+        if batch.weight is not None:  # prioritized replay (TD-MPC): importance-weighted loss, new priorities = L1 TD errors
+            total = total * batch.weight.to(total)
+            self.last_priority = (w * ((q1 - y).abs() + (q2 - y).abs())).sum(0).clamp(max=1e4).detach()
+        total = total.mean()
         self.optim.zero_grad(set_to_none=True)
         (total / H).backward()  # TD-MPC scales the gradient by 1/H
         grad_norm = torch.nn.utils.clip_grad_norm_(self.model_params, cfg.grad_clip)

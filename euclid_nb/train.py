@@ -186,7 +186,8 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
         raise ConfigError(f"{key}={agent.update_horizon}: an update samples {agent.update_horizon} consecutive steps, "
                           f"and a {task} episode has only {steps_per_ep} agent steps; use a shorter one")
     extras = {"skill": agent.skill_dim} if agent.skill_dim else None
-    buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=extras)
+    buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=extras,
+                          per_alpha=cfg.model.per_alpha if cfg.method != "ddpg" else 0.0, per_beta=cfg.model.per_beta)
     extra = {"mode": mode, **({"snapshot": snapshot_ref(snapshot, out)} if snapshot else {})}
     if hasattr(agent, "precision"): extra["resolved_precision"] = {"train": agent.precision, "planner": agent.planner.precision}
     with open_run_dir(out):

@@ -77,3 +77,19 @@ def test_cuda_buffer():
     assert b.obs.is_cuda and torch.equal(b.obs[1:, :, 1] - b.obs[:-1, :, 1], torch.ones(5, 64, device="cuda"))
     b = buf.sample(64, 5, generator=torch.Generator().manual_seed(0))  # a CPU generator works too
     assert b.obs.is_cuda
+
+def test_prioritized_replay_trains_and_resumes_exactly(tmp_path):
+    "TD-MPC with prioritized replay (model.per_alpha=0.6): the priorities move, and a resumed run equals an uninterrupted one."
+    import csv
+    from euclid_nb.config import make_config
+    from euclid_nb.train import run
+    cfg = make_config("smoke", "model.per_alpha=0.6", method="tdmpc", task="walker_stand", seed=2)
+    run(cfg, tmp_path / "full", progress=False)
+    run(cfg, tmp_path / "cut", progress=False, stop_at_frame=200)
+    run(cfg, tmp_path / "cut", progress=False)
+    rows = lambda p: [{k: v for k, v in r.items() if k not in ("wall_s", "fps")} for r in csv.DictReader(open(p))]
+    for log in ("eval.csv", "train.csv"): assert rows(tmp_path / "full" / log) == rows(tmp_path / "cut" / log), log
+    import torch
+    from euclid_nb.rundir import load_checkpoint
+    prio = load_checkpoint(tmp_path / "full" / "checkpoint.pt")["buffer"]["data"]["prio"]
+    assert prio.std() > 0, "the learner wrote priorities back"
