@@ -194,9 +194,10 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
             c = None if cond is None else cond.repeat(z.shape[0] // cond.shape[0], 1)
             mu = self.model.pi_mean(z, cond=c)
             seen["mu"] = mu.detach()
-            if not len(self.policies) or pt.alpha <= 0: return torch.zeros((), device=z.device)
+            if not len(self.policies): return torch.zeros((), device=z.device)
             earlier = self.policies.means(z) if c is None else self.policies.means(z, c)
-            seen["earlier"] = earlier
+            seen["earlier"] = earlier  # measured at alpha = 0 too: the control of the diversity study
+            if pt.alpha <= 0: return torch.zeros((), device=z.device)
             return diversity_loss(mu, earlier, pretrain_policy_std(self.cfg), pt.alpha, sign=pt.diversity_sign)
         metrics.update(self.learner.update(batch, reward=reward, head=head, cond=cond, policy_extra_loss=extra))
         if batch.weight is not None: buffer.update_priorities(batch.index, self.learner.last_priority)
