@@ -140,3 +140,7 @@ def main(argv=None):
         print("euclid: " + ("terminated" if isinstance(e, Terminated) else "interrupted") + "; rerun the same command to resume",
               file=sys.stderr)
         sys.exit(143 if isinstance(e, Terminated) else 130)
+
+# %% ../nbs/14_cli.ipynb #67a68ece
+from fastcore.imports import IN_NOTEBOOK
+if __name__ == "__main__" and not IN_NOTEBOOK: main()  # `python -m euclid_nb.cli ...` as the `euclid` script

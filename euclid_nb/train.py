@@ -215,8 +215,10 @@ def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env,
     n_heads = len(agent.snapshot_policies) if agent.selects_head else 0
     snaps_due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= budget} | {budget}) if mode == "pretrain" else []
     snaps_due = [f for f in snaps_due if f > st.frame]  # those passed were written before the checkpoint
-    bar = tqdm(total=budget, initial=min(st.frame, budget), unit="frame", disable=not progress,
-               desc=f"{cfg.method} {mode} {task} s{cfg.seed}", dynamic_ncols=True)
+    name = f"{cfg.method} {mode} {task} s{cfg.seed}"
+    on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per episode
+    say = (lambda msg: print(f"{name}: {msg}", file=sys.stderr, flush=True)) if progress and not on_terminal else (lambda msg: None)
+    bar = tqdm(total=budget, initial=min(st.frame, budget), unit="frame", disable=not on_terminal, desc=name, dynamic_ncols=True)
     t0, last_ckpt = time.time() - st.wall_s, st.frame
     resamples_skill = mode == "pretrain" or (mode == "finetune" and cfg.explore.method == "diayn" and
         (cfg.finetune.skill_resampling == "resample" or (cfg.finetune.skill_resampling == "auto" and cfg.method == "ddpg")))
@@ -227,7 +229,7 @@ def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env,
         evals.append({"frame": st.frame, "episode_return": round(mean, 3), "episode_return_std": round(std, 3),
                       "wall_s": round(time.time() - t0, 1)})
         st.eval_rows += 1; st.next_eval = (st.frame // cfg.train.eval_every_frames + 1) * cfg.train.eval_every_frames
-        bar.set_postfix(eval_return=f"{mean:.1f}")
+        bar.set_postfix(eval_return=f"{mean:.1f}"); say(f"frame {st.frame} eval return {mean:.1f} +- {std:.1f}")
 
     def do_updates(n):
         nonlocal n_upd
@@ -281,6 +283,7 @@ def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env,
             row.update({k: round(v / max(n_upd, 1), 5) for k, v in metrics_sum.items()})
             trains.append(row); st.train_rows += 1; st.episode += 1
             bar.set_postfix(ret=f"{ep_return:.1f}", fps=f"{fps:.0f}")
+            say(f"frame {st.frame} episode {st.episode - 1} return {ep_return:.1f} {fps:.0f} frames/s")
             for f in [f for f in snaps_due if f <= st.frame]:
                 if not (out / f"snapshot_{f}.pt").exists():  # a snapshot once written is never rewritten
                     save_snap(agent, out / f"snapshot_{f}.pt", frames=st.frame, domain=domain)
