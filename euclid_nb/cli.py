@@ -142,5 +142,4 @@ def main(argv=None):
         sys.exit(143 if isinstance(e, Terminated) else 130)
 
 # %% ../nbs/14_cli.ipynb #67a68ece
-from fastcore.imports import IN_NOTEBOOK
-if __name__ == "__main__" and not IN_NOTEBOOK: main()  # `python -m euclid_nb.cli ...` as the `euclid` script
+if __name__ == "__main__" and getattr(globals().get("__spec__"), "name", "") == "euclid_nb.cli": main()  # python -m euclid_nb.cli
