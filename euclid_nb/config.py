@@ -66,7 +66,7 @@ class PlannerConfig:
     max_std: float = 2.0
     horizon_schedule_frames: int = 0  # >0: grow the horizon from 1 to `horizon` over these frames (TD-MPC); EUCLID: off
     std_schedule_frames: int = 0  # >0: decay min_std from 0.5 to `min_std` over these frames (TD-MPC); EUCLID: off
-    precision: str = "auto"  # of the planner's forward passes: fp32 | bf16 | auto (as `train.precision`); the cpu profile: fp32 (faster at width 256)
+    precision: str = "fp32"  # of the planner's forward passes: fp32 | bf16 | auto (as `train.precision`); at width 256 fp32 is faster
 
 @dataclass
 class TrainConfig:
@@ -80,7 +80,7 @@ class TrainConfig:
     log_every_frames: int = 1000
     device: str = "auto"  # auto: cuda if available, else cpu
     threads: int = 0  # torch CPU threads; 0 leaves torch's default
-    precision: str = "auto"  # of the updates: fp32 | bf16 (autocast: bf16 matmuls, fp32 weights, losses, optimiser) | auto: bf16 on CUDA and on CPUs with bf16 matrix units
+    precision: str = "fp32"  # of the updates: fp32 | bf16 (autocast: bf16 matmuls, fp32 weights, losses, optimiser) | auto: bf16 on CUDA and on CPUs with bf16 matrix units (the paper profile)
 
 @dataclass
 class PretrainConfig:
@@ -257,10 +257,10 @@ def validate(cfg: Config) -> Config:
 
 # %% ../nbs/00_config.ipynb #8de4c8eb
 PROFILES = {
-    "paper": {},
+    "paper": {"train.precision": "auto", "planner.precision": "auto"},  # bf16 on GPUs and bf16 CPUs: 2.2x at this width
     "cpu": {
         "model.mlp_dim": 256, "model.batch_size": 256, "model.buffer_capacity": 200_000,
-        "planner.num_samples": 128, "planner.num_elites": 16, "planner.precision": "fp32",
+        "planner.num_samples": 128, "planner.num_elites": 16,
         "train.train_frames": 100_000, "train.eval_every_frames": 5000, "train.eval_episodes": 5,
         "train.checkpoint_every_frames": 5000,
         "pretrain.pretrain_frames": 100_000, "pretrain.snapshot_frames": (20_000, 50_000, 100_000),
@@ -272,7 +272,7 @@ PROFILES = {
         "model.latent_dim": 8, "model.latent_dim_humanoid": 8, "model.enc_dim": 16, "model.mlp_dim": 16,
         "model.num_heads": 2, "model.batch_size": 8, "model.horizon": 3, "model.buffer_capacity": 10_000,
         "planner.iterations": 2, "planner.horizon": 3, "planner.num_samples": 16, "planner.num_elites": 4,
-        "planner.policy_fraction": 0.25, "planner.precision": "fp32", "train.precision": "fp32",
+        "planner.policy_fraction": 0.25,
         "train.seed_frames": 100, "train.train_frames": 400, "train.eval_every_frames": 200, "train.eval_episodes": 1,
         "train.checkpoint_every_frames": 200, "train.log_every_frames": 100,
         "pretrain.pretrain_frames": 400, "pretrain.snapshot_frames": (200, 400),
