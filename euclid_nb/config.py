@@ -91,6 +91,7 @@ class PretrainConfig:
     alpha: float = 0.1  # diversity strength
     diversity_sign: int = 1  # +1: push policy h away from the earlier policies (the paper's stated intent); -1: the equation as printed
     diversity_states: str = "data"  # data: Eq. 5's s ~ D, the batch's B sampled states; rollout: all H+1 rollout latents of the batch
+    diversity_measure: str = "kl"  # kl: Eq. 5; hellinger: the mean squared Hellinger distance, bounded in [0, 1] (issue 10's open question)
     policy_std: float = 0.2  # the policies' Gaussian std in pre-training: acting, TD target, actor update and the KL (URLB's DDPG: 0.2, clip model.policy_noise_clip); 0: model.policy_noise
     q_scale: str = "running"  # running: the actor's Q term divided by a running (p95 - p5) spread of Q, so alpha * KL meets it at the same order; none: raw Q (the paper's Eq. 5 as printed)
     q_scale_tau: float = 0.01  # EMA rate of the running Q spread (TD-MPC2's RunningScale)
@@ -239,6 +240,7 @@ def validate(cfg: Config) -> Config:
            f"must be nstep or step, got {cfg.ddpg.intrinsic_transition!r}")
     for key, v, ok in (("diversity_states", cfg.pretrain.diversity_states, ("data", "rollout")),
                        ("q_scale", cfg.pretrain.q_scale, ("running", "none")),
+                       ("diversity_measure", cfg.pretrain.diversity_measure, ("kl", "hellinger")),
                        ("phase_policy", cfg.pretrain.phase_policy, ("start", "end")),
                        ("head_training", cfg.pretrain.head_training, ("phase", "tag")),
                        ("skill_resampling", cfg.finetune.skill_resampling, ("auto", "resample", "fixed"))):

@@ -12,7 +12,8 @@ import torch
 import torch.nn as nn
 
 # %% auto #0
-__all__ = ['diversity_kl', 'diversity_loss', 'mixture_entropy_mc', 'diversity_kl_mc', 'PolicyEnsemble']
+__all__ = ['DIVERSITY_MEASURES', 'diversity_kl', 'diversity_hellinger', 'diversity_loss', 'mixture_entropy_mc', 'diversity_kl_mc',
+           'PolicyEnsemble']
 
 # %% ../nbs/06_diversity.ipynb #555d4432
 def diversity_kl(mu: torch.Tensor, # current policy's mean action `[..., A]` (differentiable)
@@ -25,16 +26,29 @@ def diversity_kl(mu: torch.Tensor, # current policy's mean action `[..., A]` (di
     return sq.mean(0) / (2 * std ** 2)
 
 # %% ../nbs/06_diversity.ipynb #c7c23b47
+def diversity_hellinger(mu: torch.Tensor, # current policy's mean action `[..., A]`
+                        earlier_mus: torch.Tensor | None, # `[h, ..., A]`
+                        std: float, # the fixed policy std s
+                       ) -> torch.Tensor: # `[...]`, in [0, 1]
+    "Mean squared Hellinger distance to the earlier policies, `mean_i 1 - exp(-|mu_i - mu|^2 / (8 s^2))`: a bounded alternative to the KL."
+    if earlier_mus is None or earlier_mus.shape[0] == 0: return mu.new_zeros(mu.shape[:-1])
+    sq = (earlier_mus.to(mu) - mu.unsqueeze(0)).pow(2).sum(-1)
+    return (1 - torch.exp(-sq / (8 * std ** 2))).mean(0)
+
+DIVERSITY_MEASURES = {"kl": diversity_kl, "hellinger": diversity_hellinger}
+
 def diversity_loss(mu: torch.Tensor, # current policy's mean action `[..., A]`
                    earlier_mus: torch.Tensor | None, # earlier means `[h, ..., A]`; None or h = 0 gives 0
                    std: float, # fixed policy std s
                    alpha: float, # diversity strength (`pretrain.alpha`)
                    sign: int = 1, # +1 pushes away from the earlier policies (the stated intent); -1 is Eq. 5 as printed
+                   measure: str = "kl", # kl (Eq. 5) | hellinger (bounded: no gain from parting further once apart)
                   ) -> torch.Tensor: # scalar, to ADD to the (minimised) actor loss
-    "Actor-loss term `-sign * alpha * mean(diversity_kl)`; 0 when there are no earlier policies."
+    "Actor-loss term `-sign * alpha * mean(measure)`; 0 when there are no earlier policies."
     if sign not in (1, -1): raise ValueError(f"sign must be +1 or -1, got {sign!r}")
+    if measure not in DIVERSITY_MEASURES: raise ValueError(f"measure must be one of {list(DIVERSITY_MEASURES)}, got {measure!r}")
     if earlier_mus is None or earlier_mus.shape[0] == 0: return mu.new_zeros(())
-    return -sign * alpha * diversity_kl(mu, earlier_mus, std).mean()
+    return -sign * alpha * DIVERSITY_MEASURES[measure](mu, earlier_mus, std).mean()
 
 # %% ../nbs/06_diversity.ipynb #e54637b3
 def _gauss_logp(a, mean, std):
