@@ -5,7 +5,7 @@
 #   EUCLID: 20k reward-free pre-training frames, then 10k fine-tuning frames on walker_stand, seeds 0-1, per precision.
 # Two runs at a time, one thread each, from a fixed checkout CODE (a git worktree), so that editing the working tree
 # never changes a run that starts later. Each finished run is committed. Rerunning resumes or skips what is done.
-#   bash tools/experiments/parity_cpu.sh CODE_DIR
+#   bash tools/experiments/parity_cpu.sh CODE_DIR [JOB ...]   (a JOB is e.g. "euclid_chain bf16 1"; none: all of them)
 set -uo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd); CODE=${1:?usage: parity_cpu.sh CODE_DIR (a checkout of this project)}
 PY=${PY:-$ROOT/.venv/bin/python}; R=$ROOT/results/parity; L=$ROOT/logs/parity; mkdir -p "$R" "$L"
@@ -19,6 +19,7 @@ euclid_chain() { local p=$1 s=$2 pt=pretrain_walker_${1}_s$2 ft=finetune_walker_
   euclid finetune --snapshot "$R/$pt/snapshot_20000.pt" --task walker_stand --profile cpu --seed "$s" --frames 10000 \
     --set train.precision="$p" --out "$R/$ft" > "$L/$ft.log" 2>&1 && commit "$ft"; }
 export -f euclid commit tdmpc euclid_chain; export ROOT CODE PY R L
-printf '%s\n' "tdmpc fp32 2" "tdmpc bf16 0" "tdmpc bf16 1" "tdmpc bf16 2" \
-              "euclid_chain fp32 0" "euclid_chain bf16 0" "euclid_chain fp32 1" "euclid_chain bf16 1" |
-  xargs -P 2 -I{} bash -c '{}'
+shift
+JOBS=("$@"); [ ${#JOBS[@]} -gt 0 ] || JOBS=("tdmpc fp32 2" "tdmpc bf16 0" "tdmpc bf16 1" "tdmpc bf16 2"
+                                           "euclid_chain fp32 0" "euclid_chain bf16 0" "euclid_chain fp32 1" "euclid_chain bf16 1")
+printf '%s\n' "${JOBS[@]}" | xargs -P 2 -I{} bash -c '{}'
