@@ -11,6 +11,7 @@ import copy
 import numpy as np
 import torch
 from .config import Config
+from .envs import DEFAULT_ACTION_REPEAT
 from .told import TOLD, TOLDLearner, RunningScale
 from .nets import resolve_precision, autocast
 from .planner import Planner
@@ -88,6 +89,7 @@ class Agent(LoopAgent):
                  device: str = "cpu"):
         assert mode in ("scratch", "pretrain", "finetune"), mode
         self.obs_dim, self.action_dim, self.cfg, self.mode, self.device = obs_dim, action_dim, cfg, mode, device
+        self.action_repeat = cfg.env.action_repeat or DEFAULT_ACTION_REPEAT.get(domain, 2)  # frames per agent step
         m = cfg.model
         self.explore = make_intrinsic(cfg.explore.method, latent_dim_for(cfg, domain), action_dim, cfg.explore).to(device) \
             if mode == "pretrain" or cfg.explore.method in ("diayn", "cic") else None
@@ -146,7 +148,8 @@ def act_batch(self: Agent, obs: torch.Tensor, # [B, obs_dim] on the agent's devi
     cond = _cond(self, z.shape[0])
     if self.mode == "pretrain":
         return self.model.pi(z, std=0.0 if eval_mode else pretrain_policy_std(self.cfg), cond=cond)
-    return self.planner.plan(self.model, z, head=self.head, eval_mode=eval_mode, frame=frame, cond=cond)
+    step = frame // self.action_repeat  # TD-MPC counts its schedules in agent steps
+    return self.planner.plan(self.model, z, head=self.head, eval_mode=eval_mode, step=step, cond=cond)
 
 Agent.act_batch = act_batch
 

@@ -46,12 +46,12 @@ def bench_models(profile: str = "cpu", # config profile
     from euclid_nb.agent import Agent
     dev = resolve_device(device)
     prec = [] if precision is None else [f"train.precision={precision}", f"planner.precision={precision}"]
-    cfg = make_config(profile, *prec, method="tdmpc", task="walker_stand")
+    cfg = make_config(profile, *prec, method="tdmpc", variant="no-schedules", task="walker_stand")  # the sizes of the issue-11 table
     agent = Agent(obs_dim, action_dim, cfg.override("model.num_heads=1"), mode="scratch", domain="walker", device=dev)
     buf = _random_buffer(obs_dim, action_dim, dev)
     upd = _rate(lambda: agent.update(buf), seconds)
     z = agent.model.encode(torch.randn(1, obs_dim, device=dev))
-    plan = _rate(lambda: agent.planner.plan(agent.model, z, frame=10**9), seconds)
+    plan = _rate(lambda: agent.planner.plan(agent.model, z, step=10**9), seconds)
     pcfg = make_config(profile, *prec, "explore.method=disagreement", method="euclid", domain="walker")
     H = pcfg.model.num_heads
     pre = Agent(obs_dim, action_dim, pcfg, mode="pretrain", domain="walker", device=dev)

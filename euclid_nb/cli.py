@@ -41,6 +41,8 @@ def parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True)
     t = sub.add_parser("train", help="train an agent from scratch on a task's reward")
     t.add_argument("--agent", default="tdmpc", choices=["tdmpc", "ddpg"])
+    t.add_argument("--variant", default=None, choices=["no-schedules"],
+                   help="tdmpc: 'no-schedules' is TOLD with EUCLID's Table 5 values (default: TD-MPC as published)")
     t.add_argument("--task", required=True)
     _common(t, "train.train_frames (environment frames)")
     p = sub.add_parser("pretrain", help="reward-free pre-training on a domain")
@@ -95,7 +97,9 @@ def build_config(args) -> tuple:
         raise ValueError(f"unknown domain {args.domain!r}; valid domains: {', '.join(DOMAINS)}")
     frames = [] if args.frames is None else [f"{'pretrain.pretrain' if args.command == 'pretrain' else 'train.train'}_frames={args.frames}"]
     if args.command == "train":
-        return make_config(args.profile, *args.overrides, *frames, method=args.agent, task=args.task, seed=args.seed), "scratch"
+        if args.variant and args.agent != "tdmpc": raise ValueError(f"--variant {args.variant} is a variant of --agent tdmpc, not {args.agent}")
+        return make_config(args.profile, *args.overrides, *frames, method=args.agent, task=args.task, seed=args.seed,
+                           variant=args.variant), "scratch"
     if args.command == "pretrain":
         return make_config(args.profile, f"explore.method={args.explore}", *args.overrides, *frames, method=args.agent,
                            domain=args.domain, seed=args.seed), "pretrain"

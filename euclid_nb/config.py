@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 
 # %% auto #0
-__all__ = ['METHODS', 'EXPLORE_METHODS', 'PROFILES', 'EnvConfig', 'ModelConfig', 'PlannerConfig', 'TrainConfig', 'PretrainConfig',
-           'FinetuneConfig', 'ExploreConfig', 'DDPGConfig', 'Config', 'ConfigError', 'validate', 'override',
-           'from_dict', 'load_config', 'make_config', 'resolve_device', 'set_seed']
+__all__ = ['METHODS', 'EXPLORE_METHODS', 'PROFILES', 'METHOD_DEFAULTS', 'EnvConfig', 'ModelConfig', 'PlannerConfig',
+           'TrainConfig', 'PretrainConfig', 'FinetuneConfig', 'ExploreConfig', 'DDPGConfig', 'Config', 'ConfigError',
+           'validate', 'override', 'from_dict', 'load_config', 'make_config', 'resolve_device', 'set_seed']
 
 # %% ../nbs/00_config.ipynb #8063b33e
 @dataclass
@@ -64,8 +64,8 @@ class PlannerConfig:
     momentum: float = 0.1  # mu <- momentum * old + (1 - momentum) * new
     min_std: float = 0.05
     max_std: float = 2.0
-    horizon_schedule_frames: int = 0  # >0: grow the horizon from 1 to `horizon` over these frames (TD-MPC); EUCLID: off
-    std_schedule_frames: int = 0  # >0: decay min_std from 0.5 to `min_std` over these frames (TD-MPC); EUCLID: off
+    horizon_schedule_steps: int = 0  # >0: grow the horizon from 1 to `horizon` over these agent steps (TD-MPC: 25000); EUCLID: off
+    std_schedule_steps: int = 0  # >0: decay min_std from 0.5 to `min_std` over these agent steps (TD-MPC: 25000); EUCLID: off
     precision: str = "fp32"  # of the planner's forward passes: fp32 | bf16 | auto (as `train.precision`); at width 256 fp32 is faster
 
 @dataclass
@@ -198,7 +198,7 @@ _POSITIVE_INT = {"model": ["latent_dim", "latent_dim_humanoid", "enc_dim", "mlp_
                  "explore": ["ensemble_size", "forward_dim", "apt_k", "apt_rep_dim", "diayn_skill_dim", "skill_every_steps",
                              "diayn_hidden", "cic_skill_dim", "cic_k", "cic_hidden"],
                  "ddpg": ["hidden_dim", "feature_dim", "batch_size", "nstep", "update_every_steps"]}
-_NONNEG_INT = {"model": ["shared_layers"], "env": ["action_repeat", "episode_frames"], "planner": ["horizon_schedule_frames", "std_schedule_frames"],
+_NONNEG_INT = {"model": ["shared_layers"], "env": ["action_repeat", "episode_frames"], "planner": ["horizon_schedule_steps", "std_schedule_steps"],
                "train": ["seed_frames", "threads"], "pretrain": ["seed_frames"], "finetune": ["head_selection_frames"],
                "ddpg": ["seed_frames"]}
 _UNIT = {"model": ["rho", "gamma", "tau", "per_alpha", "per_beta"], "pretrain": ["q_scale_tau"], "planner": ["policy_fraction", "momentum"], "ddpg": ["tau", "gamma"]}
@@ -334,9 +334,21 @@ def override(cfg: Config, *assignments: str, **kw) -> Config:
         node[leaf] = val
     return from_dict(d)
 
+_RENAMED = {("planner", "horizon_schedule_frames"): "horizon_schedule_steps",  # frames -> agent steps (issue 10)
+            ("planner", "std_schedule_frames"): "std_schedule_steps"}
+
+def _migrate(d: dict) -> dict:
+    "Older run configs: renamed keys that were off (0) are dropped; one that was on cannot be converted and is refused."
+    d = {k: dict(v) if isinstance(v, dict) else v for k, v in d.items()}
+    for (sec, old), new in _RENAMED.items():
+        if old in d.get(sec, {}):
+            if d[sec].pop(old): raise ConfigError(f"{sec}.{old} was renamed {sec}.{new} (counted in agent steps, not frames): "
+                                                  f"set {sec}.{new} instead")
+    return d
+
 def from_dict(d: dict) -> Config:
     "Build a validated `Config` from a nested dict (as written by `Config.to_dict`); unknown keys are errors."
-    d = dict(d)
+    d = _migrate(d)
     sub = {}
     for f in fields(Config):
         if f.name in d and isinstance(d[f.name], dict):
@@ -358,14 +370,31 @@ def load_config(path) -> Config:
     return from_dict(d)
 
 # %% ../nbs/00_config.ipynb #c2a8df01
+METHOD_DEFAULTS = {  # a method's own published values, applied before the profile (which scales widths and budgets)
+    "tdmpc": {  # TD-MPC's cfgs/default.yaml (Hansen et al. 2022), where it differs from EUCLID's Table 5
+        "model.mlp_dim": 512, "model.batch_size": 512, "model.per_alpha": 0.6, "model.per_beta": 0.4,
+        "planner.horizon_schedule_steps": 25_000, "planner.std_schedule_steps": 25_000,
+        "train.seed_frames": 10_000,  # its 5000 seed steps at action repeat 2 (walker, jaco, humanoid; quadruped's 4: 20_000)
+    },
+    "tdmpc/no-schedules": {},  # "TD-MPC, no schedules": TOLD and the planner with EUCLID's Table 5 values (a strong baseline)
+}
+
+def _assign(k, v): return f"{k}={','.join(map(str, v)) if isinstance(v, tuple) else v}"
+
 def make_config(profile: str = "paper", # one of `PROFILES`
-                *overrides: str, # `section.key=value` strings applied after the profile
+                *overrides: str, # `section.key=value` strings applied after the method's defaults and the profile
                 **kw) -> Config:
-    "The `profile`'s config with `overrides` (and top-level fields such as `method`, `task`, `seed` in `kw`)."
+    "The `profile`'s config for `method` (its `METHOD_DEFAULTS` first) with `overrides`; `method`, `variant`, `task`, `seed` go in `kw`."
     if profile not in PROFILES: raise ConfigError(f"profile: {profile!r} is not one of {tuple(PROFILES)}")
     top = {k: kw.pop(k) for k in list(kw) if k in ("method", "task", "domain", "seed")}
-    prof = [f"{k}={','.join(map(str, v)) if isinstance(v, tuple) else v}" for k, v in PROFILES[profile].items()]
-    return override(Config(profile=profile, **top), *prof, *overrides, **kw)
+    variant = kw.pop("variant", None)  # e.g. method="tdmpc", variant="no-schedules"
+    key = top.get("method", "euclid") + (f"/{variant}" if variant else "")
+    if variant and key not in METHOD_DEFAULTS:
+        raise ConfigError(f"variant: {variant!r} is not a variant of {top.get('method', 'euclid')} "
+                          f"(known: {[k for k in METHOD_DEFAULTS if '/' in k]})")
+    meth = [_assign(k, v) for k, v in METHOD_DEFAULTS.get(key, {}).items()]
+    prof = [_assign(k, v) for k, v in PROFILES[profile].items()]
+    return override(Config(profile=profile, **top), *meth, *prof, *overrides, **kw)
 
 # %% ../nbs/00_config.ipynb #106e8e57
 def resolve_device(device: str = "auto") -> str:

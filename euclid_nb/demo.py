@@ -43,7 +43,8 @@ def run_demo(out="runs/demo", # where the three runs per seed go
         run(pcfg, pdir, mode="pretrain", progress=progress)
         fcfg = make_config(profile, f"train.train_frames={finetune_frames}", *overrides, method="euclid", task=DEMO_TASK, seed=seed)
         run(fcfg, fdir, mode="finetune", snapshot=pdir / f"snapshot_{pt}.pt", progress=progress)
-        scfg = make_config(profile, f"train.train_frames={finetune_frames}", *overrides, method="tdmpc", task=DEMO_TASK, seed=seed)
+        scfg = make_config(profile, f"train.train_frames={finetune_frames}", *overrides, method="tdmpc", variant="no-schedules",
+                           task=DEMO_TASK, seed=seed)  # published TD-MPC spends 10k frames on random seed steps
         run(scfg, sdir, mode="scratch", progress=progress)
     df = load_runs(out)
     table = summarize(df)

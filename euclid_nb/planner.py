@@ -40,14 +40,14 @@ def _finite_action(a: torch.Tensor) -> torch.Tensor:
     return torch.nan_to_num(a, nan=0.0, posinf=1.0, neginf=-1.0).clamp(-1, 1)
 
 # %% ../nbs/08_planner.ipynb #a44aafe5
-def linear_schedule(start: float, # value at frame 0
-                    end: float, # value from `frames` on
-                    frames: int, # length of the ramp (<= 0: always `end`)
-                    frame: int, # current environment frame
+def linear_schedule(start: float, # value at step 0
+                    end: float, # value from `steps` on
+                    steps: int, # length of the ramp (<= 0: always `end`)
+                    step: int, # current agent step
                    ) -> float:
-    "Linear interpolation from `start` to `end` over `frames` frames, then constant."
-    if frames <= 0: return float(end)
-    mix = min(max(frame / frames, 0.0), 1.0)
+    "Linear interpolation from `start` to `end` over `steps` agent steps, then constant (TD-MPC's `linear(a, b, n)`)."
+    if steps <= 0: return float(end)
+    mix = min(max(step / steps, 0.0), 1.0)
     return (1 - mix) * start + mix * end
 
 # %% ../nbs/08_planner.ipynb #8040d0bf
@@ -108,15 +108,15 @@ class Planner:
         "N_pi, the number of policy trajectories per latent: int(policy_fraction * N), as TD-MPC (512 samples: 25)."
         return int(self.cfg.policy_fraction * self.cfg.num_samples)
 
-    def horizon(self, frame: int = 0) -> int:
-        "Planning horizon at `frame` (grows 1 -> L when `cfg.horizon_schedule_frames` > 0)."
+    def horizon(self, step: int = 0) -> int:
+        "Planning horizon at agent step `step` (grows 1 -> L when `cfg.horizon_schedule_steps` > 0)."
         c = self.cfg
-        return int(min(c.horizon, linear_schedule(1, c.horizon, c.horizon_schedule_frames, frame)))
+        return int(min(c.horizon, linear_schedule(1, c.horizon, c.horizon_schedule_steps, step)))
 
-    def min_std(self, frame: int = 0) -> float:
-        "Lower clamp of sigma at `frame` (decays 0.5 -> `cfg.min_std` when `cfg.std_schedule_frames` > 0)."
+    def min_std(self, step: int = 0) -> float:
+        "Lower clamp of sigma at agent step `step` (decays 0.5 -> `cfg.min_std` when `cfg.std_schedule_steps` > 0)."
         c = self.cfg
-        return min(linear_schedule(0.5, c.min_std, c.std_schedule_frames, frame), c.max_std)
+        return min(linear_schedule(0.5, c.min_std, c.std_schedule_steps, step), c.max_std)
 
     @property
     def mean(self) -> torch.Tensor | None:
@@ -144,20 +144,20 @@ class Planner:
              z: torch.Tensor, # latents `[B, latent]` (or one latent `[latent]`)
              head: int = 0, # dynamics head used for the rollouts
              eval_mode: bool = False, # True: no exploration noise on the returned action
-             frame: int = 0, # environment frame, for the optional schedules
+             step: int = 0, # agent steps so far, for the optional schedules
              cond: torch.Tensor | None = None, # policy/critic conditioning, `[B, c]` or `[c]`
             ) -> torch.Tensor:
         "Plan from each latent; the first action of the refined plan, `[B, action_dim]` in [-1, 1]."
         single = z.dim() == 1
         if single: z = z[None]
         with autocast(self.precision, z.device):  # one region: the weights are cast to bf16 once per plan
-            return self._plan(model, z, head, eval_mode, frame, cond, single)
+            return self._plan(model, z, head, eval_mode, step, cond, single)
 
-    def _plan(self, model, z, head, eval_mode, frame, cond, single):
+    def _plan(self, model, z, head, eval_mode, step, cond, single):
         "`plan`'s MPPI iterations (the model's outputs are cast back to the latents' dtype: the statistics stay fp32)."
         c = self.cfg
         B, A, dev, dt = z.shape[0], self.action_dim, z.device, z.dtype
-        L, N, Np, min_std = self.horizon(frame), c.num_samples, self.num_pi, self.min_std(frame)
+        L, N, Np, min_std = self.horizon(step), c.num_samples, self.num_pi, self.min_std(step)
         M = N + Np
         k = min(c.num_elites, M)
         pi_actions = policy_trajectories(model, z, L, Np, self.policy_std, head, cond).to(dt) if Np > 0 else None

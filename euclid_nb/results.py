@@ -17,12 +17,15 @@ __all__ = ['run_label', 'load_runs', 'summarize', 'expert_normalized', 'plot_cur
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
-    "Human name of a run's method, e.g. 'EUCLID (disagreement)' or 'TD-MPC (scratch)'; ' [bf16]' when its updates ran in bf16."
+    "Human name of a run's method, e.g. 'EUCLID (disagreement)' or 'TD-MPC'; ' [bf16]' when its updates ran in bf16."
     prec = (cfg.get("resolved_precision") or {}).get("train") or (cfg.get("train") or {}).get("precision", "fp32")
     return _method_label(cfg) + (" [bf16]" if prec == "bf16" else "")
 
 def _method_label(cfg: dict) -> str:
-    if cfg.get("method") == "tdmpc": return "TD-MPC (scratch)"
+    if cfg.get("method") == "tdmpc":  # TD-MPC as published schedules its horizon and min std; the variant without is named
+        p = cfg.get("planner") or {}
+        scheduled = any(p.get(k) for k in ("horizon_schedule_steps", "std_schedule_steps", "horizon_schedule_frames", "std_schedule_frames"))
+        return "TD-MPC" if scheduled else "TD-MPC, no schedules"
     if cfg.get("method") == "ddpg":
         return "DDPG (scratch)" if cfg.get("mode") == "scratch" else f"DDPG + {cfg['explore']['method']}"
     name = "EUCLID" if cfg["model"]["num_heads"] > 1 else "EUCLID w/o MCL"

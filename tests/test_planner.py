@@ -29,11 +29,11 @@ class Flaky(StubModel):
 @pytest.mark.parametrize("seed", range(8))
 def test_random_models_give_bounded_finite_actions(seed):
     torch.manual_seed(seed)
-    cfg = make_config("smoke", "planner.horizon_schedule_frames=100", "planner.std_schedule_frames=100").planner
+    cfg = make_config("smoke", "planner.horizon_schedule_steps=100", "planner.std_schedule_steps=100").planner
     model = (StubModel if seed % 2 else Flaky)(8, 3, hidden=16, num_heads=2)
     p = Planner(cfg, 3)
     for step in range(6):
-        a = p.plan(model, 5 * torch.randn(2, 8), head=step % 2, eval_mode=bool(step % 3 == 0), frame=40 * step)
+        a = p.plan(model, 5 * torch.randn(2, 8), head=step % 2, eval_mode=bool(step % 3 == 0), step=40 * step)
         assert a.shape == (2, 3) and torch.isfinite(a).all() and a.abs().max() <= 1
         assert torch.isfinite(p.mean).all() and p.mean.shape == (2, p.horizon(40 * step), 3)
 
