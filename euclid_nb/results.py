@@ -13,7 +13,8 @@ import numpy as np
 import pandas as pd
 
 # %% auto #0
-__all__ = ['run_label', 'load_runs', 'summarize', 'expert_normalized', 'plot_curves', 'final_returns', 'plot_final']
+__all__ = ['run_label', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'compare', 'plot_curves', 'final_returns',
+           'plot_final']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -71,6 +72,35 @@ def expert_normalized(task: str, ret: float) -> float:
     "Return / URLB expert score (see `euclid_nb.envs.normalized_score`)."
     from euclid_nb.envs import normalized_score
     return normalized_score(task, ret)
+
+# %% ../nbs/12_results.ipynb #3e8c8c66
+def bootstrap_ci(values, # one number per seed
+                 n_boot: int = 10_000, # bootstrap resamples
+                 level: float = 0.95, # coverage of the interval
+                 seed: int = 0, # of the resampling
+                ) -> tuple:
+    "Mean of `values` and its percentile-bootstrap interval `(mean, low, high)`."
+    v = np.asarray(values, dtype=float)
+    if v.size == 0: raise ValueError("bootstrap_ci: no values")
+    means = np.random.default_rng(seed).choice(v, size=(n_boot, v.size)).mean(1)
+    q = (1 - level) / 2
+    return float(v.mean()), float(np.quantile(means, q)), float(np.quantile(means, 1 - q))
+
+def compare(a, # the method's value per seed
+            b, # the baseline's value per seed
+            n_boot: int = 10_000, # bootstrap resamples
+            seed: int = 0, # of the resampling
+           ) -> dict:
+    "Mean difference `a - b` with its 95% bootstrap interval and a verdict (holds / does not hold / inconclusive)."
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    rng = np.random.default_rng(seed)
+    d = rng.choice(a, size=(n_boot, a.size)).mean(1) - rng.choice(b, size=(n_boot, b.size)).mean(1)
+    lo, hi = (float(x) for x in np.quantile(d, [0.025, 0.975]))
+    if min(a.size, b.size) < 3: verdict = f"inconclusive (n = {a.size} vs {b.size}: too few seeds)"
+    elif lo > 0: verdict = "holds"
+    elif hi < 0: verdict = "does not hold"
+    else: verdict = "inconclusive at this budget"
+    return {"diff": float(a.mean() - b.mean()), "low": lo, "high": hi, "n_a": int(a.size), "n_b": int(b.size), "verdict": verdict}
 
 # %% ../nbs/12_results.ipynb #4fd567a6
 def plot_curves(df: pd.DataFrame, # from `load_runs`

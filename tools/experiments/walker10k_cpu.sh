@@ -7,7 +7,8 @@
 #   TD-MPC as published (method default):                 results/walker10k/tdmpc_walker_{stand,walk}_sN;
 #   TD-MPC, no schedules (--variant no-schedules):          results/tdmpc/walker_{stand,walk}_cpu*_s{0,1} (older runs)
 #                                                           and results/parity/tdmpc_walker_stand_fp32_s2, plus
-#                                                           results/walker10k/tdmpc_noschedules_walker_walk_s2 here.
+#                                                           results/walker10k/tdmpc_noschedules_walker_walk_s2 here, with the
+#                                                           older runs' terminal value (the mean action: terminal_noise=false).
 # Two runs at a time, one thread each, from a fixed checkout CODE (a git worktree); each finished run is committed.
 #   bash tools/experiments/walker10k_cpu.sh CODE_DIR [JOB ...]     (default: all jobs; rerunning resumes or skips)
 set -uo pipefail
@@ -20,7 +21,7 @@ run() { local dir=$1 log=$2; shift 2; euclid "$@" --out "$dir" > "$log" 2>&1 && 
 tdmpc() { local task=$1 s=$2; run "$R/tdmpc_${task}_s$s" "$L/tdmpc_${task}_s$s.log" \
   train --agent tdmpc --task "$task" --profile cpu --seed "$s" --frames 10000; }
 tdmpc_noschedules() { local task=$1 s=$2; run "$R/tdmpc_noschedules_${task}_s$s" "$L/tdmpc_noschedules_${task}_s$s.log" \
-  train --agent tdmpc --variant no-schedules --task "$task" --profile cpu --seed "$s" --frames 10000; }
+  train --agent tdmpc --variant no-schedules --task "$task" --profile cpu --seed "$s" --frames 10000 --set planner.terminal_noise=false; }
 ftwalk() { local s=$1; run "$R/euclid_finetune_walker_walk_s$s" "$L/euclid_finetune_walker_walk_s$s.log" \
   finetune --snapshot "$P/pretrain_walker_fp32_s$s/snapshot_20000.pt" --task walker_walk --profile cpu --seed "$s" --frames 10000; }
 chain() { local s=$1 pt=pretrain_walker_fp32_s$1 ft=finetune_walker_stand_fp32_s$1
