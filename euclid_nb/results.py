@@ -7,20 +7,28 @@ Docs: https://euclid-nb.github.io/euclid_nb/results.html.md"""
 
 # %% ../nbs/12_results.ipynb #123480ee
 from __future__ import annotations
-import json
+import json, os
 from pathlib import Path
 import numpy as np
 import pandas as pd
 
 # %% auto #0
-__all__ = ['run_label', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'compare', 'plot_curves', 'final_returns',
-           'plot_final']
+__all__ = ['run_label', 'superseded', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'compare', 'plot_curves',
+           'final_returns', 'plot_final', 'figure_path']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
     "Human name of a run's method, e.g. 'EUCLID (disagreement)' or 'TD-MPC'; ' [bf16]' when its updates ran in bf16."
     prec = (cfg.get("resolved_precision") or {}).get("train") or (cfg.get("train") or {}).get("precision", "fp32")
-    return _method_label(cfg) + (" [bf16]" if prec == "bf16" else "")
+    return _method_label(cfg) + (" [bf16]" if prec == "bf16" else "") + (" (superseded)" if superseded(cfg) else "")
+
+def superseded(cfg: dict) -> str | None:
+    "Why a run was made by code whose defaults issue 10 replaced (its config lacks the settings of the fix), or None."
+    if cfg.get("method") == "euclid" and "policy_std" not in (cfg.get("pretrain") or {}):
+        return "EUCLID before issue 10: the diversity term swamped the policies' Q term"
+    if cfg.get("method") == "ddpg" and "finetune_target" not in (cfg.get("ddpg") or {}):
+        return "DDPG before issue 10: the fine-tuned target critic and DIAYN's skills differed from URLB"
+    return None
 
 def _method_label(cfg: dict) -> str:
     if cfg.get("method") == "tdmpc":  # TD-MPC as published schedules its horizon and min std; the variant without is named
@@ -156,3 +164,10 @@ def plot_final(df: pd.DataFrame, # from `load_runs`
     fig.tight_layout()
     if path is not None: Path(path).parent.mkdir(parents=True, exist_ok=True); fig.savefig(path, dpi=120)
     return fig
+
+# %% ../nbs/12_results.ipynb #88c5b43b
+def figure_path(name: str, # file name under figures/, e.g. "rq3_pretrain_frames_walker_stand_cpu.png"
+                root: str = "../figures", # figures/ seen from the notebooks
+               ) -> str | None:
+    "Where an experiment notebook saves a figure; None under `nbdev-test` (IN_TEST), so tests never rewrite tracked files."
+    return None if os.environ.get("IN_TEST") else str(Path(root) / name)
