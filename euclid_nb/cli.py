@@ -33,7 +33,7 @@ def _common(p: argparse.ArgumentParser, frames_help: str):
     p.add_argument("--out", required=True, help="run folder (created; an existing one is resumed)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="config override, e.g. planner.iterations=4 (repeatable)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--no-progress", action="store_true", help="quiet: no progress bar on a terminal, no per-episode lines in a log (train.csv and eval.csv keep everything)")
 
 def parser() -> argparse.ArgumentParser:
     "The `euclid` argument parser."

@@ -15,7 +15,7 @@ set -uo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd); CODE=${1:?usage: walker10k_cpu.sh CODE_DIR [JOB ...]}; shift
 PY=${PY:-$ROOT/.venv/bin/python}; P=$ROOT/results/parity; R=$ROOT/results/walker10k; L=$ROOT/logs/walker10k
 mkdir -p "$P" "$R" "$L" "$ROOT/logs/parity"
-euclid() { (cd "$CODE" && OMP_NUM_THREADS=1 MUJOCO_GL=egl "$PY" -c "from euclid_nb.cli import main; main()" "$@" --no-progress --set train.threads=1); }
+euclid() { (cd "$CODE" && OMP_NUM_THREADS=1 MUJOCO_GL=egl "$PY" -c "from euclid_nb.cli import main; main()" "$@" --set train.threads=1); }  # a log file gets one plain line per episode
 commit() { (flock 9; cd "$ROOT" && git add "$1" "$2" && git commit -qm "Finished runs: ${1#$ROOT/results/}" -- "$1" "$2") 9>"$ROOT/.git/parity.lock"; }
 run() { local dir=$1 log=$2; shift 2; euclid "$@" --out "$dir" > "$log" 2>&1 && commit "$dir" "$log"; }
 tdmpc() { local task=$1 s=$2; run "$R/tdmpc_${task}_s$s" "$L/tdmpc_${task}_s$s.log" \
