@@ -156,6 +156,7 @@ EXPLORE_METHODS = ("disagreement", "apt", "diayn", "random", "cic")
 class Config:
     "Every hyper-parameter of a run."
     method: str = "euclid"  # tdmpc (from scratch) | euclid | ddpg
+    experiment: str = ""  # the id of the experiment manifest that made this run (experiments/*.toml); "" for a run made by hand
     task: str = ""  # downstream task, e.g. walker_stand
     domain: str = ""  # pre-training domain, e.g. walker
     profile: str = "paper"
@@ -386,7 +387,7 @@ def make_config(profile: str = "paper", # one of `PROFILES`
                 **kw) -> Config:
     "The `profile`'s config for `method` (its `METHOD_DEFAULTS` first) with `overrides`; `method`, `variant`, `task`, `seed` go in `kw`."
     if profile not in PROFILES: raise ConfigError(f"profile: {profile!r} is not one of {tuple(PROFILES)}")
-    top = {k: kw.pop(k) for k in list(kw) if k in ("method", "task", "domain", "seed")}
+    top = {k: kw.pop(k) for k in list(kw) if k in ("method", "task", "domain", "seed", "experiment")}
     variant = kw.pop("variant", None)  # e.g. method="tdmpc", variant="no-schedules"
     key = top.get("method", "euclid") + (f"/{variant}" if variant else "")
     if variant and key not in METHOD_DEFAULTS:

@@ -13,9 +13,9 @@ import torch
 from .config import Config, ConfigError
 
 # %% auto #0
-__all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'RunError', 'RunInterrupted', 'Terminated',
-           'handle_sigterm', 'tmp_path', 'atomic_write', 'remove_stale_tmp', 'CSVLog', 'RunLock', 'check_out_dir',
-           'open_run_dir', 'snapshot_ref', 'prepare_run_dir', 'unpickling_refusal', 'save_checkpoint',
+__all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'RunError', 'RunInterrupted',
+           'Terminated', 'handle_sigterm', 'tmp_path', 'atomic_write', 'remove_stale_tmp', 'CSVLog', 'RunLock',
+           'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir', 'unpickling_refusal', 'save_checkpoint',
            'load_checkpoint', 'mark_done', 'finished']
 
 # %% ../nbs/10a_rundir.ipynb #5d5b9312
@@ -144,8 +144,11 @@ def _snapshot_file(ref: str, out) -> Path:
 
 DERIVED_KEYS = {"resolved_precision"}  # what the machine made of the config (auto -> bf16): recorded, not compared
 
+ABSENT_MEANS = {"experiment": ""}  # top-level keys added later that change nothing a run computes: absent reads as this
+
 def _differs(old: dict, new: dict, out) -> list[str]:
-    keys = sorted(k for k in set(old) | set(new) if k != "snapshot" and k not in DERIVED_KEYS and old.get(k) != new.get(k))
+    keys = sorted(k for k in set(old) | set(new) if k != "snapshot" and k not in DERIVED_KEYS
+                  and old.get(k, ABSENT_MEANS.get(k)) != new.get(k, ABSENT_MEANS.get(k)))
     if ("snapshot" in old) != ("snapshot" in new) or ("snapshot" in new and
             _snapshot_file(old["snapshot"], out) != _snapshot_file(new["snapshot"], out)): keys.append("snapshot")
     return keys
