@@ -117,8 +117,9 @@ class ExploreConfig:
     forward_dim: int = 1024  # Disagreement forward-net width
     apt_k: int = 12
     apt_knn_rms: bool = False  # divide APT's kNN distances by their running mean (URLB's icm_apt.yaml: false; CIC's: true); EUCLID's formula has none
+    knn_self: bool = True  # APT/CIC: the kNN set includes the sample itself, its zero distance one of the k (URLB's PBE, CIC's code); False: left out
     knn_per_step: bool = True  # EUCLID's APT/CIC: the kNN set is each window step's B samples (URLB's independent batch); False: all H x B latents pooled
-    apt_rep_dim: int = 1024  # APT representation width (model-free agents)
+    apt_rep_dim: int = 512  # APT's ICM representation width (model-free agents; URLB's icm_apt.yaml: icm_rep_dim 512)
     diayn_skill_dim: int = 16
     skill_every_steps: int = 50  # skill resampling period (agent steps)
     diayn_hidden: int = 1024
@@ -127,6 +128,8 @@ class ExploreConfig:
     cic_temperature: float = 0.5
     cic_knn_clip: float = 0.0005  # CIC: normalised kNN distances below this are clipped to 0 (CIC's APTArgs.knn_clip)
     cic_hidden: int = 1024
+    cic_nce: str = "cic"  # cic: CIC's code, -log(pos / (sum_j exp(s_ij / T) - e^(1/T))); softmax: cross-entropy over the batch
+    cic_knn_rms: str = "var"  # CIC's kNN distances are divided by a running statistic: var (CIC's code: its RMS's second value) | mean (URLB's PBE)
     lr: float = 1e-4
 
 @dataclass
@@ -244,8 +247,10 @@ def validate(cfg: Config) -> Config:
                        ("diversity_measure", cfg.pretrain.diversity_measure, ("kl", "hellinger")),
                        ("phase_policy", cfg.pretrain.phase_policy, ("start", "end")),
                        ("head_training", cfg.pretrain.head_training, ("phase", "tag")),
-                       ("skill_resampling", cfg.finetune.skill_resampling, ("auto", "resample", "fixed"))):
-        _check(v in ok, f"{'finetune' if key == 'skill_resampling' else 'pretrain'}.{key}", f"must be one of {ok}, got {v!r}")
+                       ("skill_resampling", cfg.finetune.skill_resampling, ("auto", "resample", "fixed")),
+                       ("cic_nce", cfg.explore.cic_nce, ("cic", "softmax")), ("cic_knn_rms", cfg.explore.cic_knn_rms, ("var", "mean"))):
+        sec = "finetune" if key == "skill_resampling" else "explore" if key.startswith("cic_") else "pretrain"
+        _check(v in ok, f"{sec}.{key}", f"must be one of {ok}, got {v!r}")
     _check(cfg.pretrain.diversity_sign in (1, -1), "pretrain.diversity_sign", f"must be +1 or -1, got {cfg.pretrain.diversity_sign!r}")
     snaps = tuple(cfg.pretrain.snapshot_frames)
     _check(all(isinstance(s, int) and s > 0 for s in snaps) and list(snaps) == sorted(snaps), "pretrain.snapshot_frames",

@@ -158,15 +158,18 @@ class RunningMeanStd(nn.Module):
 # %% ../nbs/07_intrinsic.ipynb #c2038e42
 def particle_entropy(rep: torch.Tensor, # `[B, D]` features
                      k: int, # neighbours
-                     normaliser: RunningMeanStd | None = None, # divide distances by this running mean (URLB/CIC `knn_rms`)
+                     normaliser: RunningMeanStd | None = None, # divide distances by its running statistic (URLB/CIC `knn_rms`)
                      clip: float = 0.0, # then subtract `clip` and clamp at 0 (CIC's `knn_clip`)
                      update_stats: bool = True, # update the normaliser with these distances
                      exclude_self: bool = True, # leave each sample out of its own neighbours
+                     scale: str = "mean", # the normaliser's statistic: mean (URLB's PBE) | var (CIC's code)
                     ) -> torch.Tensor: # `[B]`
-    "APT's reward `log(1 + mean of the k nearest-neighbour distances)`, optionally running-mean normalised and clipped."
+    "APT's reward `log(1 + mean of the k nearest-neighbour distances)`, optionally normalised by a running statistic and clipped."
     if rep.shape[0] < 2: return rep.new_zeros(rep.shape[0])
     d = knn_distances(rep, k, exclude_self)
-    if normaliser is not None: d = d / normaliser(d, update=update_stats).clamp_min(1e-8)
+    if normaliser is not None:
+        m = normaliser(d, update=update_stats)
+        d = d / (m if scale == "mean" else normaliser.var).clamp_min(1e-8)
     if clip > 0: d = (d - clip).clamp_min(0)
     return torch.log1p(d.mean(1))
 
@@ -182,7 +185,8 @@ class APT(IntrinsicReward):
 
     @torch.no_grad()
     def reward(self, batch, update_stats: bool = True):
-        return particle_entropy(batch.next_obs.detach(), self.k, self.normaliser, update_stats=update_stats)
+        return particle_entropy(batch.next_obs.detach(), self.k, self.normaliser, update_stats=update_stats,
+                                exclude_self=not self.cfg.knn_self)
 
 # %% ../nbs/07_intrinsic.ipynb #839b14c4
 class DIAYN(IntrinsicReward):
@@ -243,13 +247,17 @@ class CIC(IntrinsicReward):
     def loss(self, batch):
         logits = self.cpc_logits(batch)
         labels = torch.arange(logits.shape[0], device=logits.device)
-        loss = F.cross_entropy(logits, labels)
+        if self.cfg.cic_nce == "softmax": loss = F.cross_entropy(logits, labels)
+        else:  # CIC's code: the denominator sums every candidate, then takes off e^(1/T), the largest a cosine can give
+            neg = (logits.exp().sum(-1) - math.exp(1 / self.temperature)).clamp_min(1e-6)
+            loss = -(logits.diagonal() - torch.log(neg + 1e-6)).mean()
         return loss, {"cic_loss": loss.detach(), "cic_acc": (logits.argmax(-1) == labels).float().mean()}
 
     @torch.no_grad()
     def reward(self, batch, update_stats: bool = True):
         rep = self.state_net(batch.next_obs)
-        return particle_entropy(rep, self.k, self.normaliser, self.clip, update_stats=update_stats)
+        return particle_entropy(rep, self.k, self.normaliser, self.clip, update_stats=update_stats,
+                                exclude_self=not self.cfg.knn_self, scale=self.cfg.cic_knn_rms)
 
     def sample_skill(self, batch_size, generator=None, device=None):
         return torch.rand(batch_size, self.skill_dim, generator=generator).to(device)
