@@ -116,7 +116,7 @@ def plot_curves(df: pd.DataFrame, # from `load_runs`
                 path=None, # save the figure here (PNG)
                 title: str = ""):
     "Evaluation return against fine-tuning frames, mean ± std over seeds, one panel per task."
-    import matplotlib, matplotlib.ticker; matplotlib.use("Agg")
+    import matplotlib, matplotlib.ticker  # no backend forced: inline in a notebook, Agg where there is no display
     import matplotlib.pyplot as plt, seaborn as sns
     tasks = list(tasks or sorted(df.task.unique()))
     fig, axes = plt.subplots(1, len(tasks), figsize=(5 * len(tasks), 3.6), squeeze=False)
@@ -145,7 +145,7 @@ def plot_final(df: pd.DataFrame, # from `load_runs`
                title: str = "", order=None, # x order (default sorted)
                xlabel: str | None = None):
     "Final evaluation return per variant: the mean over seeds as a bar, each seed as a dot, one panel per task."
-    import matplotlib; matplotlib.use("Agg")
+    import matplotlib
     import matplotlib.pyplot as plt, seaborn as sns
     fin = final_returns(df)
     tasks = sorted(fin.task.unique())
