@@ -1,4 +1,4 @@
-"""`euclid train | pretrain | finetune | zero-shot | demo | bench`: the project's runs from the shell.
+"""`euclid train | pretrain | finetune | zero-shot | sweep | demo | bench`: the project's runs from the shell.
 
 Docs: https://euclid-nb.github.io/euclid_nb/cli.html.md"""
 
@@ -37,7 +37,7 @@ def _common(p: argparse.ArgumentParser, frames_help: str):
 
 def parser() -> argparse.ArgumentParser:
     "The `euclid` argument parser."
-    ap = argparse.ArgumentParser(prog="euclid", description="EUCLID (ICLR 2023) reproduction: train, pre-train, fine-tune, demo, bench")
+    ap = argparse.ArgumentParser(prog="euclid", description="EUCLID (ICLR 2023) reproduction: train, pre-train, fine-tune, sweep, demo, bench")
     sub = ap.add_subparsers(dest="command", required=True)
     t = sub.add_parser("train", help="train an agent from scratch on a task's reward")
     t.add_argument("--agent", default="tdmpc", choices=["tdmpc", "ddpg"])
@@ -63,6 +63,13 @@ def parser() -> argparse.ArgumentParser:
     z.add_argument("--out", required=True, help="run folder (zero_shot.json; an existing one is resumed)")
     z.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     z.add_argument("--no-progress", action="store_true")
+    w = sub.add_parser("sweep", help="run an experiment manifest's runs (experiments/*.toml): skips finished ones, resumes or retries the rest")
+    w.add_argument("manifest", help="a TOML manifest, e.g. experiments/smoke.toml")
+    w.add_argument("--backend", default="local", choices=["local", "ray"], help="local: a process pool on this machine (ray: not yet)")
+    w.add_argument("--root", default="runs", help="run folders go to ROOT/<experiment id>/<run name> (default runs)")
+    w.add_argument("--workers", type=_positive_int, default=None, help="runs at a time, each with cores // workers threads (default: one per core)")
+    w.add_argument("--retries", type=int, default=2, help="restarts of a failed or killed run, each resuming from its checkpoint (default 2)")
+    w.add_argument("--dry-run", action="store_true", help="print the commands in order; run nothing")
     d = sub.add_parser("demo", help="the README's main job: a small EUCLID vs TD-MPC comparison on walker (CPU, ~20 min)")
     d.add_argument("--out", default="runs/demo", help="where the demo's runs and figure go (default runs/demo)")
     d.add_argument("--seeds", type=_positive_int, default=1, help="seeds 0..N-1 (default 1)")
@@ -114,6 +121,10 @@ def _command(args):
         if bad: raise ConfigError(f"--profiles: {bad} not in {tuple(PROFILES)}")
         run_bench(args.what, profiles=args.profiles.split(","), seconds=args.seconds, as_json=args.json,
                   against=args.against, precision=args.precision); return
+    if args.command == "sweep":
+        from euclid_nb.sweep import sweep
+        if args.retries < 0: raise ConfigError(f"--retries {args.retries}: must be >= 0")
+        sweep(args.manifest, backend=args.backend, root=args.root, workers=args.workers, retries=args.retries, dry_run=args.dry_run); return
     if args.command == "demo":
         from euclid_nb.demo import run_demo
         _check_overrides(args.overrides)

@@ -1,0 +1,117 @@
+"`euclid sweep` end to end at the smoke profile: a manifest's runs, skipped when finished, resumed when killed, retried."
+import json, os, signal, subprocess, sys, time
+from pathlib import Path
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+SMOKE = ROOT / "experiments" / "smoke.toml"
+RUNS = ["tdmpc_walker_stand_s0", "pretrain_walker_disagreement_s0", "finetune_walker_stand_s0"]
+
+def sweep(*args, wait=True):
+    cmd = [sys.executable, "-m", "euclid_nb.cli", "sweep", *map(str, args)]
+    if not wait: return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT)
+    return subprocess.run(cmd, capture_output=True, text=True, env=ENV, cwd=ROOT)
+
+def test_smoke_manifest_runs_then_skips(tmp_path):
+    r = sweep(SMOKE, "--root", tmp_path, "--workers", "2")
+    assert r.returncode == 0, r.stdout + r.stderr
+    exp = tmp_path / "smoke"
+    for name in RUNS:
+        cfg = json.loads((exp / name / "config.json").read_text())
+        assert cfg["experiment"] == "smoke" and cfg["train"]["threads"] == 1 and (exp / name / "done.json").exists()
+        assert (exp / f"{name}.log").read_text().startswith("== sweep smoke, attempt 1")
+        assert f"start  {name}" in r.stdout and f"done   {name}" in r.stdout
+    assert r.stdout.index("done   pretrain_walker") < r.stdout.index("start  finetune_walker")  # the chain's order
+    ft = json.loads((exp / RUNS[2] / "config.json").read_text())
+    assert ft["mode"] == "finetune" and ft["snapshot"] == "../pretrain_walker_disagreement_s0/snapshot_400.pt"
+    before = {n: (exp / n / "train.csv").read_text() for n in RUNS}
+    again = sweep(SMOKE, "--root", tmp_path, "--workers", "1")  # other workers: finished runs are skipped all the same
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert all(f"skip   {n}" in again.stdout for n in RUNS) and "start" not in again.stdout
+    assert "0 done, 3 finished before, 0 failed" in again.stdout
+    assert before == {n: (exp / n / "train.csv").read_text() for n in RUNS}
+    dry = sweep(SMOKE, "--root", tmp_path, "--dry-run")
+    assert dry.returncode == 0 and dry.stdout.count("# finished: OMP_NUM_THREADS=1 euclid ") == 3, dry.stdout
+
+def _wait_checkpoint(run_dir: Path, after: float, old_pid=None, timeout=240) -> str:
+    "Wait until the run's process (not `old_pid`) wrote a checkpoint later than `after`; its pid."
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        ck, lock = run_dir / "checkpoint.pt", run_dir / ".lock"
+        pid = lock.read_text().strip() if lock.exists() else ""
+        if pid and pid != old_pid and ck.exists() and ck.stat().st_mtime > after: return pid
+        time.sleep(0.1)
+    raise AssertionError(f"{run_dir}: no new checkpoint in {timeout}s")
+
+def _alive(pid) -> bool:
+    try: os.kill(int(pid), 0); return True
+    except ProcessLookupError: return False
+
+def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
+    m = tmp_path / "kill.toml"
+    m.write_text('id = "kill"\nprofile = "smoke"\n[[runs]]\ncommand = "train"\ntask = "walker_stand"\nframes = 1200\n')
+    runs = tmp_path / "runs"; run_dir, log = runs / "kill" / "tdmpc_walker_stand_s0", runs / "kill" / "tdmpc_walker_stand_s0.log"
+    # 1. the run is killed (kill -9) and not retried: reported, exit 1, its checkpoint kept
+    p = sweep(m, "--root", runs, "--retries", "0", wait=False)
+    pid = _wait_checkpoint(run_dir, 0); os.kill(int(pid), signal.SIGKILL)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 1, out + err
+    assert "failed tdmpc_walker_stand_s0: killed by SIGKILL after 1 attempt(s)" in out and "1 failed" in out, out
+    assert err.strip().endswith("rerun the same sweep to resume them") and err.count("\n") == 1, err
+    assert (run_dir / "checkpoint.pt").exists() and not (run_dir / "done.json").exists()
+    # 2. the next sweep resumes it; Ctrl-C (SIGINT to the sweep) stops the run and the sweep, exit 130
+    t = time.time(); p = sweep(m, "--root", runs, wait=False)
+    pid = _wait_checkpoint(run_dir, t, old_pid=pid); os.kill(p.pid, signal.SIGINT)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 130 and "stopped tdmpc_walker_stand_s0 (exit 130 (interrupted))" in out, out + err
+    assert "interrupted; rerun the same sweep to resume" in err and not _alive(pid)
+    # 3. killed again, and this sweep retries it once: done
+    t = time.time(); p = sweep(m, "--root", runs, "--retries", "1", wait=False)
+    pid = _wait_checkpoint(run_dir, t, old_pid=pid); os.kill(int(pid), signal.SIGKILL)
+    out, err = p.communicate(timeout=240)
+    assert p.returncode == 0, out + err
+    assert "killed by SIGKILL; retrying" in out and "done   tdmpc_walker_stand_s0" in out, out
+    assert (run_dir / "done.json").exists()
+    tries = _attempts(log)
+    assert len(tries) == 4 and all("frame 0 eval" not in a for a in tries[1:])  # every later attempt resumed, none restarted
+    assert "frame 1200 eval" in tries[3]
+
+def _attempts(log: Path) -> list[str]:
+    return log.read_text().split("== sweep ")[1:]
+
+BAD = [('id = "x"\nprofile = "smoke"\n[[runs]]\ncommand = "pretrain"\ndomain = "walker"\n'
+        '[[runs]]\ncommand = "finetune"\ntask = "walker_walk"\nfrom = "pretrain_walker_apt_s{seed}"\n', "is not a pre-training run of this manifest"),
+       ('id = "x"\nseed = 3\n[[runs]]\ncommand = "train"\ntask = "walker_stand"\n', "unknown key(s) ['seed']"),
+       ('id = "x"\n[[runs]]\ncommand = "train"\ntask = "walker_stand"\nexplore = "apt"\n', "unknown key(s) ['explore']"),
+       ('[[runs]]\ncommand = "train"\ntask = "walker_stand"\n', "missing id"),
+       ('id = "x"\n[[runs]]\ncommand = "finetune"\ntask = "walker_stand"\n', "missing from"),
+       ('id = "x"\n[[runs]]\ncommand = "train"\ntask = "walker_sit"\n', "unknown task 'walker_sit'"),
+       ('id = "x"\n[[runs]\n', "not valid TOML")]
+
+def _main(argv):
+    "`euclid` in this process: exit status and stderr."
+    import contextlib, io
+    from euclid_nb.cli import main
+    buf = io.StringIO()
+    with contextlib.redirect_stderr(buf):
+        try: main(argv)
+        except SystemExit as e: return e.code, buf.getvalue()
+    return 0, buf.getvalue()
+
+@pytest.mark.parametrize("text,msg", BAD)
+def test_bad_manifest_is_one_line_and_exit_2(tmp_path, text, msg):
+    m = tmp_path / "bad.toml"; m.write_text(text)
+    code, err = _main(["sweep", str(m), "--root", str(tmp_path)])
+    assert code == 2 and msg in err and err.count("\n") == 1 and err.startswith("euclid: error: "), err
+    assert not (tmp_path / "x").exists()
+
+def test_bad_manifest_from_the_shell_has_no_traceback(tmp_path):
+    m = tmp_path / "bad.toml"; m.write_text(BAD[0][0])
+    r = sweep(m, "--root", tmp_path)
+    assert r.returncode == 2 and BAD[0][1] in r.stderr and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
+
+def test_ray_backend_is_a_clear_error(tmp_path):
+    code, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--backend", "ray"])
+    assert code == 2 and "--backend ray" in err and err.count("\n") == 1, err
+    assert not (tmp_path / "smoke").exists()
