@@ -119,7 +119,7 @@ class ExploreConfig:
     apt_knn_rms: bool = False  # divide APT's kNN distances by their running mean (URLB's icm_apt.yaml: false; CIC's: true); EUCLID's formula has none
     knn_self: bool = True  # APT/CIC: the kNN set includes the sample itself, its zero distance one of the k (URLB's PBE, CIC's code); False: left out
     knn_per_step: bool = True  # EUCLID's APT/CIC: the kNN set is each window step's B samples (URLB's independent batch); False: all H x B latents pooled
-    apt_rep_dim: int = 512  # APT's ICM representation width (model-free agents; URLB's icm_apt.yaml: icm_rep_dim 512)
+    apt_rep_dim: int = 1024  # APT's ICM representation width (model-free agents): EUCLID Table 4's 1024, which wins over URLB's icm_apt.yaml (512)
     diayn_skill_dim: int = 16
     skill_every_steps: int = 50  # skill resampling period (agent steps)
     diayn_hidden: int = 1024
