@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 import numpy as np
 import torch
+from fastcore.basics import patch
 from .config import Config
 from .envs import DEFAULT_ACTION_REPEAT
 from .told import TOLD, TOLDLearner, RunningScale
@@ -17,12 +18,11 @@ from .nets import resolve_precision, autocast
 from .planner import Planner
 from .diversity import PolicyEnsemble, diversity_loss
 from .intrinsic import Transitions, make_intrinsic
+from .loop_agent import LoopAgent, check_mode
+from .snapshot import make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
-__all__ = ['SNAPSHOT_FORMAT', 'SNAPSHOT_KEYS', 'REUSABLE', 'pretrain_policy_std', 'latent_dim_for', 'LoopAgent', 'Agent',
-           'act_batch', 'begin_episode', 'update', 'phase_at', 'begin_phase', 'phase_policies', 'agent_state',
-           'load_agent_state', 'SnapshotError', 'save_snapshot', 'load_snapshot', 'finetune_agent', 'use_head',
-           'select_head']
+__all__ = ['REUSABLE', 'pretrain_policy_std', 'latent_dim_for', 'Agent', 'phase_at', 'finetune_agent', 'select_head']
 
 # %% ../nbs/09_agent.ipynb #1c8956c4
 def pretrain_policy_std(cfg: Config) -> float:
@@ -33,62 +33,16 @@ def latent_dim_for(cfg: Config, domain: str) -> int:
     "EUCLID's latent size: 50, humanoid 100 (Table 5)."
     return cfg.model.latent_dim_humanoid if domain == "humanoid" else cfg.model.latent_dim
 
-class LoopAgent:
-    "What the training loop (`euclid_nb.train.run`) asks of an agent; `Agent` and `DDPGAgent` answer it."
-    mode: str = "scratch"  # scratch | pretrain | finetune
-    explore = None  # the intrinsic-reward module, or None
-    seed_burst: bool = False  # when the random frames end, make one update per agent step so far at once (TD-MPC)
-    selects_head: bool = False  # the run starts with one zero-shot episode per dynamics head (EUCLID fine-tuning)
-
-    @property
-    def acts_randomly(self) -> bool:
-        "Naive pre-training (`explore.method=random`): a uniformly random policy."
-        return self.mode == "pretrain" and getattr(self.explore, "acts_randomly", False)
-
-    @property
-    def random_frames(self) -> int:
-        "Frames of uniform random actions at the start of a run."
-        raise NotImplementedError
-
-    @property
-    def learning_starts(self) -> int:
-        "Frames collected before the first update."
-        raise NotImplementedError
-
-    @property
-    def update_horizon(self) -> int:
-        "Transitions per sampled sub-trajectory (the replay sample length)."
-        raise NotImplementedError
-
-    @torch.no_grad()
-    def act(self, obs: np.ndarray, # [obs_dim] or [B, obs_dim]
-            eval_mode: bool = False, # no exploration noise
-            frame: int = 0, # environment frames so far (planner schedules)
-            random: bool = False, # uniform random action (seed frames)
-           ) -> np.ndarray:
-        "Action(s) in [-1, 1] for `obs`: uniform when `random` or in naive pre-training, else the agent's `act_batch`."
-        o = torch.as_tensor(np.asarray(obs, dtype=np.float32), device=self.device)
-        single = o.dim() == 1
-        if single: o = o[None]
-        if random or self.acts_randomly: a = torch.rand(o.shape[0], self.action_dim, device=self.device) * 2 - 1
-        else: a = self.act_batch(o, eval_mode=eval_mode, frame=frame)
-        a = a.clamp(-1, 1).cpu().numpy()
-        return a[0] if single else a
-
-    def act_batch(self, obs: torch.Tensor, eval_mode: bool = False, frame: int = 0) -> torch.Tensor:
-        "The agent's actions for a batch `obs` `[B, obs_dim]` on its device (before clamping)."
-        raise NotImplementedError
-
 class Agent(LoopAgent):
     "TD-MPC / EUCLID agent: TOLD world model, MPPI mixture planner, optional intrinsic reward and policy ensemble."
     def __init__(self, obs_dim: int, # flat observation size
                  action_dim: int, # action size (actions in [-1, 1])
                  cfg: Config, # the run's config
                  mode: str = "scratch", # scratch | pretrain | finetune
-                 domain: str = "", # for the latent size
+                 domain: str = "", # for the latent size (and the snapshot)
                  device: str = "cpu"):
-        assert mode in ("scratch", "pretrain", "finetune"), mode
-        self.obs_dim, self.action_dim, self.cfg, self.mode, self.device = obs_dim, action_dim, cfg, mode, device
+        self.obs_dim, self.action_dim, self.cfg, self.mode = obs_dim, action_dim, cfg, check_mode(mode)
+        self.domain, self.device = domain, device
         self.action_repeat = cfg.env.action_repeat or DEFAULT_ACTION_REPEAT.get(domain, 2)  # frames per agent step
         m = cfg.model
         self.explore = make_intrinsic(cfg.explore.method, latent_dim_for(cfg, domain), action_dim, cfg.explore).to(device) \
@@ -109,7 +63,7 @@ class Agent(LoopAgent):
         self.head = 0
         self.skill = None  # current skill [skill_dim] (DIAYN/CIC), or None
 
-    # -- what the training loop asks of an agent (`LoopAgent`)
+    # -- what the training loop asks of an agent (`euclid_nb.loop_agent.LoopAgent`)
     @property
     def random_frames(self) -> int:
         "Frames of uniform random actions at the start of a run (TD-MPC's seed steps; none when fine-tuning)."
@@ -138,6 +92,7 @@ def _cond(self, batch: int):
     if self.skill is None: return None
     return self.skill.to(self.device).expand(batch, -1)
 
+@patch
 @torch.no_grad()
 def act_batch(self: Agent, obs: torch.Tensor, # [B, obs_dim] on the agent's device
               eval_mode: bool = False, # no exploration noise
@@ -151,13 +106,10 @@ def act_batch(self: Agent, obs: torch.Tensor, # [B, obs_dim] on the agent's devi
     step = frame // self.action_repeat  # TD-MPC counts its schedules in agent steps
     return self.planner.plan(self.model, z, head=self.head, eval_mode=eval_mode, step=step, cond=cond)
 
-Agent.act_batch = act_batch
-
+@patch
 def begin_episode(self: Agent):
     "Reset the planner's warm start (and nothing else: skills are resampled by the loop)."
     self.planner.reset()
-
-Agent.begin_episode = begin_episode
 
 # %% ../nbs/09_agent.ipynb #2e18b483
 def _intrinsic(self: Agent, batch):
@@ -181,6 +133,7 @@ def _intrinsic(self: Agent, batch):
     metrics["intrinsic_reward"] = r.mean().item()
     return r, metrics
 
+@patch
 def update(self: Agent, buffer, # a `ReplayBuffer`
            ) -> dict:
     "One world-model + policy update from `buffer`; returns metrics."
@@ -214,14 +167,13 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
     if batch.weight is not None: buffer.update_priorities(batch.index, self.learner.last_priority)
     return metrics
 
-Agent.update = update
-
 # %% ../nbs/09_agent.ipynb #5cbc8499
 def phase_at(cfg: Config, frame: int) -> int:
     "The pre-training phase (0-based) that collects data at `frame`."
     T = cfg.pretrain.pretrain_frames // cfg.model.num_heads
     return min(frame // T, cfg.model.num_heads - 1)
 
+@patch
 def begin_phase(self: Agent, h: int):
     "Enter phase `h`: copy the live policy into the set S as `pretrain.phase_policy` says, make `h` the current head."
     start = self.cfg.pretrain.phase_policy == "start"
@@ -232,105 +184,54 @@ def begin_phase(self: Agent, h: int):
         else: break
     self.head = self.phase
 
+@patch
 def phase_policies(self: Agent) -> list[dict]:
     "State dicts of the policies of phases 0..phase, policy h for head h (start: the copies in S; end: S, then the live one)."
     members = [copy.deepcopy(p.state_dict()) for p in self.policies.members]
     if self.cfg.pretrain.phase_policy == "start": return members
     return members + [copy.deepcopy(self.model.policy.state_dict())]
 
-Agent.begin_phase, Agent.phase_policies = begin_phase, phase_policies
-
 # %% ../nbs/09_agent.ipynb #0e83ac97
-def agent_state(self: Agent) -> dict:
+@patch
+def state_dict(self: Agent) -> dict:
     "Everything needed to resume this agent exactly."
     return {"learner": self.learner.state_dict(), "policies": self.policies.state_dict(), "phase": self.phase,
             "head": self.head, "skill": self.skill,
             "explore": None if self.explore is None else self.explore.state_dict(),
             "explore_optim": getattr(self.explore, "optim", None) and self.explore.optim.state_dict()}
 
-def load_agent_state(self: Agent, sd: dict):
-    "Restore `agent_state`."
+@patch
+def load_state_dict(self: Agent, sd: dict):
+    "Restore `state_dict`."
     self.learner.load_state_dict(sd["learner"])
     self.policies.load_state_dict(sd["policies"], make_policy=lambda: copy.deepcopy(self.model.policy))
     self.phase, self.head, self.skill = sd["phase"], sd["head"], sd["skill"]
     if self.explore is not None and sd["explore"] is not None: self.explore.load_state_dict(sd["explore"])
     if sd.get("explore_optim"): self.explore.optim.load_state_dict(sd["explore_optim"])
 
-Agent.state_dict, Agent.load_state_dict = agent_state, load_agent_state
-
 # %% ../nbs/09_agent.ipynb #e925bb21
-import json, os, pickle, zipfile
-from pathlib import Path
-from .config import from_dict
-from .envs import DOMAINS
-from .rundir import unpickling_refusal
+@patch
+def snapshot(self: Agent, frames: int, # pre-training frames so far
+             domain: str | None = None, # default: the agent's
+            ) -> dict:
+    "The pre-training snapshot of kind `euclid`: the model, the phases' policies and the intrinsic module."
+    return make_snapshot("euclid", self.cfg, frames, self.obs_dim, self.action_dim, domain or self.domain,
+                         num_phases=self.phase + 1, model=self.model.state_dict(), policies=self.phase_policies(),
+                         explore=None if self.explore is None else self.explore.state_dict())
 
-SNAPSHOT_FORMAT = "euclid_nb.snapshot/1"
-SNAPSHOT_KEYS = {"format", "config", "frames", "obs_dim", "action_dim", "domain", "num_phases", "model", "policies", "explore"}
-
-class SnapshotError(ValueError):
-    "A file that is not a valid euclid_nb snapshot."
-
-def save_snapshot(agent: Agent, path, # file to write (atomically)
-                  frames: int, # pre-training frames so far
-                  domain: str):
-    "Write a pre-training snapshot of `agent`."
-    snap = {"format": SNAPSHOT_FORMAT, "config": agent.cfg.to_json(), "frames": int(frames), "obs_dim": agent.obs_dim,
-            "action_dim": agent.action_dim, "domain": domain, "num_phases": agent.phase + 1,
-            "model": agent.model.state_dict(), "policies": agent.phase_policies(),
-            "explore": None if agent.explore is None else agent.explore.state_dict()}
-    path = Path(path); tmp = path.with_suffix(path.suffix + ".tmp")
-    torch.save(snap, tmp); os.replace(tmp, path)
-    return path
-
-def _check_shapes(module: torch.nn.Module, sd: dict, what: str):
-    "Raise `SnapshotError` unless `sd` has exactly `module`'s keys and shapes."
-    ref = module.state_dict()
-    if not isinstance(sd, dict): raise SnapshotError(f"{what}: expected a state dict, got {type(sd).__name__}")
-    missing, unknown = sorted(set(ref) - set(sd)), sorted(set(sd) - set(ref))
-    if missing or unknown: raise SnapshotError(f"{what}: missing keys {missing[:5]}, unknown keys {unknown[:5]}")
-    for k, v in ref.items():
-        if not isinstance(sd[k], torch.Tensor) or sd[k].shape != v.shape:
-            got = tuple(sd[k].shape) if isinstance(sd[k], torch.Tensor) else type(sd[k]).__name__
-            raise SnapshotError(f"{what}: {k} has shape {got}, the config's model needs {tuple(v.shape)}")
-
-def load_snapshot(path, # a file written by `save_snapshot`
-                 ) -> dict:
-    "Read and validate a snapshot; the returned dict has `config` as a `Config`."
-    path = Path(path)
-    if not path.is_file(): raise SnapshotError(f"{path}: no such snapshot file")
-    if not zipfile.is_zipfile(path): raise SnapshotError(f"{path}: not a readable torch snapshot (not a torch archive)")
-    try: snap = torch.load(path, map_location="cpu", weights_only=True)
-    except pickle.UnpicklingError as e:
-        raise SnapshotError(f"{path}: refused, it holds objects other than tensors and plain values ({unpickling_refusal(e)})") from None
-    except Exception as e:
-        raise SnapshotError(f"{path}: not a readable torch snapshot ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''})") from None
-    if not isinstance(snap, dict) or snap.get("format") != SNAPSHOT_FORMAT:
-        raise SnapshotError(f"{path}: not a euclid_nb snapshot (expected format {SNAPSHOT_FORMAT!r})")
-    if set(snap) != SNAPSHOT_KEYS:
-        raise SnapshotError(f"{path}: missing keys {sorted(SNAPSHOT_KEYS - set(snap))}, unknown keys {sorted(set(snap) - SNAPSHOT_KEYS)}")
-    try: snap["config"] = from_dict(json.loads(snap["config"]))
-    except Exception as e: raise SnapshotError(f"{path}: its config is invalid ({e})") from None
-    for k in ("frames", "obs_dim", "action_dim", "num_phases"):
-        v = snap[k]
-        if not isinstance(v, int) or isinstance(v, bool) or v < (0 if k == "frames" else 1):
-            raise SnapshotError(f"{path}: {k} must be {'an int >= 0' if k == 'frames' else 'a positive int'}, got {v!r}")
-    if snap["domain"] not in DOMAINS: raise SnapshotError(f"{path}: domain must be one of {DOMAINS}, got {snap['domain']!r}")
-    ref = Agent(snap["obs_dim"], snap["action_dim"], snap["config"], mode="pretrain", domain=snap["domain"])
-    _check_shapes(ref.model, snap["model"], f"{path}: model")
-    if not (isinstance(snap["policies"], list) and len(snap["policies"]) == snap["num_phases"] >= 1):
-        raise SnapshotError(f"{path}: expected {snap['num_phases']} policies")
-    for i, p in enumerate(snap["policies"]): _check_shapes(ref.model.policy, p, f"{path}: policy {i}")
-    if snap["explore"] is not None and ref.explore is not None: _check_shapes(ref.explore, snap["explore"], f"{path}: explore")
-    return snap
+def _reference(header: dict) -> dict:
+    "The modules a `euclid` snapshot's entries must fit: those of the pre-training agent its config builds."
+    ref = Agent(header["obs_dim"], header["action_dim"], header["config"], mode="pretrain", domain=header["domain"])
+    return {"model": ref.model, "policies": [ref.model.policy] * header["num_phases"], "explore": ref.explore}
 
 # %% ../nbs/09_agent.ipynb #dd608c0e
 REUSABLE = {"encoder": "reuse_encoder", "dynamics": "reuse_dynamics", "reward": "reuse_reward", "critic": "reuse_critic"}
 
-def finetune_agent(snap: dict, # from `load_snapshot`
+def finetune_agent(snap: dict, # from `euclid_nb.snapshot.read_snapshot` (validated here if its config is still JSON)
                    cfg: Config, # the fine-tuning run's config (its model section must match the snapshot's)
                    device: str = "cpu") -> Agent:
     "A fine-tuning agent initialised from `snap` as `cfg.finetune` says."
+    if not isinstance(snap.get("config"), Config): snap = validate_snapshot(snap)
     agent = Agent(snap["obs_dim"], snap["action_dim"], cfg, mode="finetune", domain=snap["domain"], device=device)
     model_sd = snap["model"]
     own = agent.model.state_dict()
@@ -349,6 +250,7 @@ def finetune_agent(snap: dict, # from `load_snapshot`
     if agent.explore is not None and agent.skill_dim: agent.skill = agent.explore.fixed_finetune_skill().to(device)
     return agent
 
+@patch
 def use_head(self: Agent, h: int):
     "Plan with dynamics head `h`, guided by (a fresh copy of) pre-training policy `h`."
     self.head = h
@@ -359,4 +261,5 @@ def select_head(returns: list[float]) -> int:
     if not len(returns): raise ValueError("select_head needs at least one head's return")
     return int(np.argmax(np.asarray(returns, dtype=np.float64)))
 
-Agent.use_head = use_head
+register_kind("euclid", fields={"num_phases": 1}, entries=("model", "policies", "explore"), reference=_reference,
+              finetune=finetune_agent)

@@ -7,22 +7,19 @@ Docs: https://euclid-nb.github.io/euclid_nb/ddpg.html.md"""
 
 # %% ../nbs/10_ddpg.ipynb #09258f59
 from __future__ import annotations
-import json, os, pickle, zipfile
-from pathlib import Path
 import numpy as np
 import torch
 import torch.nn as nn
-from .config import Config, from_dict
+from fastcore.basics import patch
+from .config import Config
 from .nets import mlp, EnsembleMLP, orthogonal_init, adam
 from .intrinsic import Transitions, make_intrinsic
-from .agent import LoopAgent
-from .envs import DOMAINS
-from .rundir import unpickling_refusal
+from .loop_agent import LoopAgent, check_mode
+from .snapshot import SnapshotError, check_state_dict, make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
-__all__ = ['DDPG_SNAPSHOT_FORMAT', 'DDPG_SNAPSHOT_KEYS', 'DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update',
-           'ICMRepresentation', 'DDPGAgent', 'DDPGSnapshotError', 'ddpg_snapshot', 'validate_ddpg_snapshot',
-           'save_ddpg_snapshot', 'load_ddpg_snapshot', 'finetune_ddpg_agent']
+__all__ = ['DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update', 'ICMRepresentation', 'DDPGAgent',
+           'finetune_ddpg_agent']
 
 # %% ../nbs/10_ddpg.ipynb #bdd54183
 class DDPGActor(nn.Module):
@@ -106,8 +103,8 @@ class DDPGAgent(LoopAgent):
                  mode: str = "scratch", # scratch | pretrain | finetune
                  domain: str = "", # recorded in snapshots
                  device: str = "cpu"):
-        if mode not in ("scratch", "pretrain", "finetune"): raise ValueError(f"mode must be scratch, pretrain or finetune, got {mode!r}")
-        self.obs_dim, self.action_dim, self.cfg, self.mode, self.domain, self.device = obs_dim, action_dim, cfg, mode, domain, device
+        self.obs_dim, self.action_dim, self.cfg, self.mode = obs_dim, action_dim, cfg, check_mode(mode)
+        self.domain, self.device = domain, device
         c, method = cfg.ddpg, cfg.explore.method
         self.icm = None
         if mode == "pretrain" and method == "apt" and c.apt_icm:
@@ -127,7 +124,7 @@ class DDPGAgent(LoopAgent):
         self.head, self.phase = 0, 0  # one policy, no dynamics heads
         self.calls, self.updates = 0, 0  # `update` calls and the updates actually made
 
-    # -- what the training loop asks of an agent (`euclid_nb.agent.LoopAgent`)
+    # -- what the training loop asks of an agent (`euclid_nb.loop_agent.LoopAgent`)
     @property
     def random_frames(self) -> int:
         "URLB: `ddpg.seed_frames` of uniform random actions at the start of every run."
@@ -151,13 +148,6 @@ class DDPGAgent(LoopAgent):
         return (f"DDPGAgent(mode={self.mode}, obs_dim={self.obs_dim}, action_dim={self.action_dim}, skill_dim={self.skill_dim}, "
                 f"explore={type(self.explore).__name__ if self.explore is not None else None}, params={n})")
 
-def _method(f):
-    "Attach `_name` to `DDPGAgent` as the method `name` (the cells below define the class's methods one by one)."
-    name = f.__name__.lstrip("_")
-    f.__name__, f.__qualname__ = name, f"DDPGAgent.{name}"
-    setattr(DDPGAgent, name, f)
-    return f
-
 # %% ../nbs/10_ddpg.ipynb #e1693895
 def _with_skill(self: DDPGAgent, obs: torch.Tensor, skill: torch.Tensor | None = None) -> torch.Tensor:
     "`obs` `[B, obs_dim]` with the skill (`skill` `[B, S]`, else the current one broadcast) appended."
@@ -167,23 +157,15 @@ def _with_skill(self: DDPGAgent, obs: torch.Tensor, skill: torch.Tensor | None =
         skill = self.skill.to(obs.device, obs.dtype).expand(obs.shape[0], -1)
     return torch.cat([obs, skill], -1)
 
-@_method
+@patch
 @torch.no_grad()
-def _act_batch(self: DDPGAgent, obs: torch.Tensor, # [B, obs_dim] on the agent's device
-               eval_mode: bool = False, # the mean action, no noise
-               frame: int = 0, # environment frames so far (unused: URLB's noise schedule is constant on states)
-              ) -> torch.Tensor:
+def act_batch(self: DDPGAgent, obs: torch.Tensor, # [B, obs_dim] on the agent's device
+              eval_mode: bool = False, # the mean action, no noise
+              frame: int = 0, # environment frames so far (unused: URLB's noise schedule is constant on states)
+             ) -> torch.Tensor:
     "The actor's mean, plus URLB's fixed-std noise when training (`LoopAgent.act` wraps it)."
     mu = self.actor(_with_skill(self, obs))
     return mu if eval_mode else noisy_action(mu, self.cfg.ddpg.std, clip=None)
-
-@_method
-def _begin_episode(self: DDPGAgent):
-    "Nothing to reset (skills are resampled by the loop)."
-
-@_method
-def _begin_phase(self: DDPGAgent, h: int):
-    "No-op: DDPG has a single policy and no dynamics heads."
 
 # %% ../nbs/10_ddpg.ipynb #ee3ed1ef
 def _transitions(self: DDPGAgent, obs, action, next_obs, skill) -> Transitions:
@@ -192,8 +174,8 @@ def _transitions(self: DDPGAgent, obs, action, next_obs, skill) -> Transitions:
         with torch.no_grad(): obs, next_obs = self.icm(obs), self.icm(next_obs)
     return Transitions(obs=obs, action=action, next_obs=next_obs, skill=skill)
 
-@_method
-def _intrinsic_reward(self: DDPGAgent, batch, # a `Batch` of `n`-step windows
+@patch
+def intrinsic_reward(self: DDPGAgent, batch, # a `Batch` of `n`-step windows
                     ) -> tuple[torch.Tensor, dict]:
     "Update the intrinsic module (and APT's ICM) on `batch`; return the window rewards `[B]` and metrics."
     n, B = batch.action.shape[:2]
@@ -218,9 +200,9 @@ def _intrinsic_reward(self: DDPGAgent, batch, # a `Batch` of `n`-step windows
     return r, metrics
 
 # %% ../nbs/10_ddpg.ipynb #65ce9819
-@_method
+@patch
 @torch.no_grad()
-def _td_target(self: DDPGAgent, reward: torch.Tensor, # `[B]` the window's (discounted) reward sum
+def td_target(self: DDPGAgent, reward: torch.Tensor, # `[B]` the window's (discounted) reward sum
               discount: float, # gamma^n
               next_x: torch.Tensor, # `[B, obs_dim + skill_dim]` the window's last state (with skill)
               next_action: torch.Tensor | None = None, # `[B, A]`; None: pi(next_x) + clipped noise (URLB)
@@ -229,14 +211,14 @@ def _td_target(self: DDPGAgent, reward: torch.Tensor, # `[B]` the window's (disc
     if next_action is None: next_action = noisy_action(self.actor(next_x), self.cfg.ddpg.std, self.cfg.ddpg.std_clip)
     return reward + discount * self.critic_target(next_x, next_action).min(0).values
 
-@_method
-def _window_inputs(self: DDPGAgent, batch) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+@patch
+def window_inputs(self: DDPGAgent, batch) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     "`(x_t, a_t, x_{t+n})` of a `Batch`: the first and last states with the window's skill appended."
     sk = batch.extras["skill"][0] if self.skill_dim else None
     return _with_skill(self, batch.obs[0], sk), batch.action[0], _with_skill(self, batch.obs[-1], sk)
 
-@_method
-def _update_critic(self: DDPGAgent, x, action, reward, discount, next_x) -> dict:
+@patch
+def update_critic(self: DDPGAgent, x, action, reward, discount, next_x) -> dict:
     "One Adam step on `sum_i mean (Q_i(x, a) - y)^2`."
     y = self.td_target(reward, discount, next_x)
     q = self.critic(x, action)
@@ -245,8 +227,8 @@ def _update_critic(self: DDPGAgent, x, action, reward, discount, next_x) -> dict
     return {"critic_loss": loss.item(), "critic_q1": q[0].mean().item(), "critic_q2": q[1].mean().item(),
             "critic_target_q": y.mean().item()}
 
-@_method
-def _update_actor(self: DDPGAgent, x) -> dict:
+@patch
+def update_actor(self: DDPGAgent, x) -> dict:
     "One Adam step on `-min(Q1, Q2)(x, pi(x) + clipped noise)` (critic frozen)."
     a = noisy_action(self.actor(x), self.cfg.ddpg.std, self.cfg.ddpg.std_clip)
     self.critic.requires_grad_(False)
@@ -255,8 +237,8 @@ def _update_actor(self: DDPGAgent, x) -> dict:
     self.actor_opt.zero_grad(set_to_none=True); loss.backward(); self.actor_opt.step()
     return {"actor_loss": loss.item()}
 
-@_method
-def _update_batch(self: DDPGAgent, batch) -> dict:
+@patch
+def update_batch(self: DDPGAgent, batch) -> dict:
     "One DDPG update on a `Batch` of `n`-step windows; returns metrics."
     batch = batch.to(self.device)
     g = self.cfg.ddpg.gamma
@@ -271,8 +253,8 @@ def _update_batch(self: DDPGAgent, batch) -> dict:
     self.updates += 1
     return metrics
 
-@_method
-def _update(self: DDPGAgent, buffer, # a `ReplayBuffer`
+@patch
+def update(self: DDPGAgent, buffer, # a `ReplayBuffer`
           ) -> dict:
     "Called once per agent step: every `ddpg.update_every_steps`-th call samples `ddpg.batch_size` windows of `ddpg.nstep` and updates; `{}` otherwise."
     c = self.cfg.ddpg
@@ -283,8 +265,8 @@ def _update(self: DDPGAgent, buffer, # a `ReplayBuffer`
 # %% ../nbs/10_ddpg.ipynb #624586e5
 def _opt_sd(opt): return None if opt is None else opt.state_dict()
 
-@_method
-def _state_dict(self: DDPGAgent) -> dict:
+@patch
+def state_dict(self: DDPGAgent) -> dict:
     "Everything needed to resume this agent exactly."
     ex = self.explore
     return {"mode": self.mode, "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
@@ -296,9 +278,9 @@ def _state_dict(self: DDPGAgent) -> dict:
             "skill": None if self.skill is None else self.skill.detach().cpu().clone(),
             "calls": self.calls, "updates": self.updates}
 
-@_method
-def _load_state_dict(self: DDPGAgent, sd: dict):
-    "Restore `agent_state` (same mode and architecture)."
+@patch
+def load_state_dict(self: DDPGAgent, sd: dict):
+    "Restore `state_dict` (same mode and architecture)."
     if sd["mode"] != self.mode: raise ValueError(f"state of a {sd['mode']} agent, this one is {self.mode}")
     self.actor.load_state_dict(sd["actor"]); self.critic.load_state_dict(sd["critic"])
     self.critic_target.load_state_dict(sd["critic_target"])
@@ -311,98 +293,37 @@ def _load_state_dict(self: DDPGAgent, sd: dict):
     self.calls, self.updates = int(sd["calls"]), int(sd["updates"])
 
 # %% ../nbs/10_ddpg.ipynb #69240af9
-DDPG_SNAPSHOT_FORMAT = "euclid_nb.ddpg_snapshot/1"
-DDPG_SNAPSHOT_KEYS = {"format", "config", "frames", "obs_dim", "action_dim", "domain", "skill_dim", "actor", "critic",
-                      "icm", "explore"}
+@patch
+def snapshot(self: DDPGAgent, frames: int = 0, # pre-training frames so far
+             domain: str | None = None, # default: the agent's
+            ) -> dict:
+    "The pre-training snapshot of kind `ddpg`: actor, critic, APT's ICM and the intrinsic module."
+    return make_snapshot("ddpg", self.cfg, frames, self.obs_dim, self.action_dim, self.domain if domain is None else domain,
+                         skill_dim=int(self.skill_dim), actor=self.actor.state_dict(), critic=self.critic.state_dict(),
+                         icm=None if self.icm is None else self.icm.state_dict(),
+                         explore=None if self.explore is None else self.explore.state_dict())
 
-class DDPGSnapshotError(ValueError):
-    "A file or dict that is not a valid DDPG snapshot."
-
-def ddpg_snapshot(agent: DDPGAgent, frames: int = 0, # pre-training frames so far
-                  domain: str | None = None, # default: the agent's
-                 ) -> dict:
-    "A pre-training snapshot of `agent`: state dicts, plain values and the config as JSON."
-    clone = lambda sd: None if sd is None else {k: v.detach().cpu().clone() for k, v in sd.items()}
-    return {"format": DDPG_SNAPSHOT_FORMAT, "config": agent.cfg.to_json(), "frames": int(frames),
-            "obs_dim": int(agent.obs_dim), "action_dim": int(agent.action_dim),
-            "domain": agent.domain if domain is None else domain, "skill_dim": int(agent.skill_dim),
-            "actor": clone(agent.actor.state_dict()), "critic": clone(agent.critic.state_dict()),
-            "icm": None if agent.icm is None else clone(agent.icm.state_dict()),
-            "explore": None if agent.explore is None else clone(agent.explore.state_dict())}
-
-def _check_shapes(module: nn.Module, sd, what: str, hint: str = ""):
-    "Raise `DDPGSnapshotError` unless `sd` has exactly `module`'s keys and tensor shapes."
-    ref = module.state_dict()
-    if not isinstance(sd, dict): raise DDPGSnapshotError(f"{what}: expected a state dict, got {type(sd).__name__}")
-    missing, unknown = sorted(set(ref) - set(sd)), sorted(set(sd) - set(ref))
-    if missing or unknown: raise DDPGSnapshotError(f"{what}: missing keys {missing[:5]}, unknown keys {unknown[:5]}")
-    for k, v in ref.items():
-        if not isinstance(sd[k], torch.Tensor) or sd[k].shape != v.shape:
-            got = tuple(sd[k].shape) if isinstance(sd[k], torch.Tensor) else type(sd[k]).__name__
-            raise DDPGSnapshotError(f"{what}: {k} has shape {got}, expected {tuple(v.shape)}{hint}")
-
-def validate_ddpg_snapshot(snap: dict, # e.g. from `torch.load(path, weights_only=True)`
-                           where: str = "snapshot", # how errors name it (e.g. the file)
-                          ) -> dict:
-    "Check a DDPG snapshot's format, keys, values and shapes; return a copy with `config` as a `Config`."
-    if not isinstance(snap, dict) or snap.get("format") != DDPG_SNAPSHOT_FORMAT:
-        got = snap.get("format") if isinstance(snap, dict) else type(snap).__name__
-        raise DDPGSnapshotError(f"{where}: not a DDPG snapshot (format {got!r}, expected {DDPG_SNAPSHOT_FORMAT!r})")
-    if set(snap) != DDPG_SNAPSHOT_KEYS:
-        raise DDPGSnapshotError(f"{where}: missing keys {sorted(DDPG_SNAPSHOT_KEYS - set(snap))}, "
-                                f"unknown keys {sorted(set(snap) - DDPG_SNAPSHOT_KEYS)}")
-    snap = dict(snap)
-    try: snap["config"] = snap["config"] if isinstance(snap["config"], Config) else from_dict(json.loads(snap["config"]))
-    except Exception as e: raise DDPGSnapshotError(f"{where}: its config is invalid ({e})") from None
-    for k in ("frames", "obs_dim", "action_dim", "skill_dim"):
-        if not isinstance(snap[k], int) or isinstance(snap[k], bool) or snap[k] < (1 if k in ("obs_dim", "action_dim") else 0):
-            raise DDPGSnapshotError(f"{where}: {k} must be a non-negative int (dims positive), got {snap[k]!r}")
-    if snap["domain"] not in DOMAINS: raise DDPGSnapshotError(f"{where}: domain must be one of {DOMAINS}, got {snap['domain']!r}")
-    ref = DDPGAgent(snap["obs_dim"], snap["action_dim"], snap["config"], mode="pretrain", domain=snap["domain"])
-    if snap["skill_dim"] != ref.skill_dim:
-        raise DDPGSnapshotError(f"{where}: skill_dim {snap['skill_dim']} but its config's explore.method "
-                                f"{snap['config'].explore.method} has {ref.skill_dim}")
-    _check_shapes(ref.actor, snap["actor"], f"{where}: actor"); _check_shapes(ref.critic, snap["critic"], f"{where}: critic")
-    for name in ("icm", "explore"):
-        mine = getattr(ref, name)
-        if (mine is None) != (snap[name] is None):
-            raise DDPGSnapshotError(f"{where}: {name} is {'missing' if snap[name] is None else 'unexpected'} for its config")
-        if mine is not None: _check_shapes(mine, snap[name], f"{where}: {name}")
-    return snap
-
-def save_ddpg_snapshot(agent: DDPGAgent, path, # file to write (atomically)
-                       frames: int, # pre-training frames so far
-                       domain: str | None = None) -> Path:
-    "Write `ddpg_snapshot(agent)` to `path` with `torch.save`."
-    path = Path(path); tmp = path.with_suffix(path.suffix + ".tmp")
-    torch.save(ddpg_snapshot(agent, frames, domain), tmp); os.replace(tmp, path)
-    return path
-
-def load_ddpg_snapshot(path) -> dict:
-    "Read (tensors and plain values only) and validate a file written by `save_ddpg_snapshot`."
-    path = Path(path)
-    if not path.is_file(): raise DDPGSnapshotError(f"{path}: no such snapshot file")
-    if not zipfile.is_zipfile(path): raise DDPGSnapshotError(f"{path}: not a readable torch snapshot (not a torch.save archive)")
-    try: snap = torch.load(path, map_location="cpu", weights_only=True)
-    except pickle.UnpicklingError as e:
-        raise DDPGSnapshotError(f"{path}: refused, it holds objects other than tensors and plain values ({unpickling_refusal(e)})") from None
-    except Exception as e:
-        raise DDPGSnapshotError(f"{path}: not a readable torch snapshot ({type(e).__name__})") from None
-    return validate_ddpg_snapshot(snap, where=str(path))
+def _reference(header: dict) -> dict:
+    "The modules a `ddpg` snapshot's entries must fit: those of the pre-training agent its config builds."
+    ref = DDPGAgent(header["obs_dim"], header["action_dim"], header["config"], mode="pretrain", domain=header["domain"])
+    if header["skill_dim"] != ref.skill_dim:
+        raise SnapshotError(f"skill_dim {header['skill_dim']} but its config's explore.method "
+                            f"{header['config'].explore.method} has {ref.skill_dim}")
+    return {"actor": ref.actor, "critic": ref.critic, "icm": ref.icm, "explore": ref.explore}
 
 # %% ../nbs/10_ddpg.ipynb #8dbf0945
-def finetune_ddpg_agent(snap: dict, # a DDPG snapshot (validated here if its config is still JSON text)
+def finetune_ddpg_agent(snap: dict, # from `euclid_nb.snapshot.read_snapshot` (validated here if its config is still JSON)
                         cfg: Config, # the fine-tuning run's config (`ddpg.hidden_dim` and `explore.method` as the snapshot's)
                         device: str = "cpu") -> DDPGAgent:
     "A fine-tuning agent initialised from `snap` as URLB does: actor and critic trunk copied, fixed skill for DIAYN/CIC."
-    if not isinstance(snap.get("config"), Config): snap = validate_ddpg_snapshot(snap)
+    if not isinstance(snap.get("config"), Config): snap = validate_snapshot(snap)
     agent = DDPGAgent(snap["obs_dim"], snap["action_dim"], cfg, mode="finetune", domain=snap["domain"], device=device)
     if agent.skill_dim != snap["skill_dim"]:
-        raise DDPGSnapshotError(f"the snapshot was pre-trained with explore.method={snap['config'].explore.method} "
+        raise SnapshotError(f"the snapshot was pre-trained with explore.method={snap['config'].explore.method} "
                                 f"(skill_dim {snap['skill_dim']}); the fine-tuning config has explore.method="
                                 f"{cfg.explore.method} (skill_dim {agent.skill_dim})")
     hint = f" (the fine-tuning config's ddpg.hidden_dim={cfg.ddpg.hidden_dim}; the snapshot's is {snap['config'].ddpg.hidden_dim})"
-    _check_shapes(agent.actor, snap["actor"], "snapshot actor", hint); _check_shapes(agent.critic, snap["critic"], "snapshot critic", hint)
+    check_state_dict(agent.actor, snap["actor"], "snapshot actor", hint); check_state_dict(agent.critic, snap["critic"], "snapshot critic", hint)
     if cfg.finetune.reuse_actor: agent.actor.load_state_dict(snap["actor"])
     if cfg.finetune.reuse_critic:
         own = agent.critic.state_dict()
@@ -413,7 +334,10 @@ def finetune_ddpg_agent(snap: dict, # a DDPG snapshot (validated here if its con
     # URLB (default "fresh"): init_from copies into critic.trunk only; the target keeps the fresh critic it was made from
     if agent.explore is not None:
         if snap["explore"] is not None:
-            _check_shapes(agent.explore, snap["explore"], "snapshot explore")
+            check_state_dict(agent.explore, snap["explore"], "snapshot explore")
             agent.explore.load_state_dict(snap["explore"])
         agent.skill = agent.explore.fixed_finetune_skill(device=device)
     return agent
+
+register_kind("ddpg", fields={"skill_dim": 0}, entries=("actor", "critic", "icm", "explore"), reference=_reference,
+              finetune=finetune_ddpg_agent)

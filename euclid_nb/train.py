@@ -16,14 +16,16 @@ from tqdm.auto import tqdm
 from .config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
 from .envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from .buffer import ReplayBuffer
-from .agent import Agent, save_snapshot, load_snapshot, finetune_agent, select_head, phase_at, SNAPSHOT_FORMAT, SnapshotError
-from .ddpg import DDPGAgent, save_ddpg_snapshot, load_ddpg_snapshot, finetune_ddpg_agent, DDPG_SNAPSHOT_FORMAT
+from .loop_agent import LoopAgent
+from .agent import Agent, select_head, phase_at
+from .ddpg import DDPGAgent
+from .snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
 from .rundir import (RunError, RunInterrupted, Terminated, CSVLog, atomic_write, check_out_dir, open_run_dir,
                               prepare_run_dir, snapshot_ref, remove_stale_tmp, save_checkpoint, load_checkpoint, mark_done, finished)
 
 # %% auto #0
-__all__ = ['AGENTS', 'SNAPSHOT_IO', 'rng_state', 'set_rng_state', 'evaluate', 'LoopState', 'snapshot_io', 'open_snapshot',
-           'finetune_config', 'action_repeat', 'run']
+__all__ = ['AGENTS', 'open_snapshot', 'rng_state', 'set_rng_state', 'evaluate', 'LoopState', 'finetune_config', 'action_repeat',
+           'run']
 
 # %% ../nbs/11_train.ipynb #a2c0736f
 def rng_state() -> dict:
@@ -55,7 +57,7 @@ def _steps_per_episode(env, cfg: Config) -> int:
     frames = cfg.env.episode_frames or env.episode_frames
     return max(1, min(frames, env.episode_frames) // env.action_repeat)
 
-def evaluate(agent: Agent, envs: list, # one env per evaluation episode
+def evaluate(agent: LoopAgent, envs: list, # one env per evaluation episode
              cfg: Config, frame: int = 0) -> tuple[float, float]:
     "Mean and std of the episode returns of `agent` (eval mode) on `envs`, run in lockstep."
     for i, e in enumerate(envs): e.reseed(_episode_seed(cfg.seed, i, salt=1))
@@ -85,22 +87,9 @@ class LoopState:
     wall_s: float = 0.0
 
 AGENTS = {"tdmpc": Agent, "euclid": Agent, "ddpg": DDPGAgent}
-SNAPSHOT_IO = {SNAPSHOT_FORMAT: (save_snapshot, load_snapshot, finetune_agent),
-               DDPG_SNAPSHOT_FORMAT: (save_ddpg_snapshot, load_ddpg_snapshot, finetune_ddpg_agent)}
+open_snapshot = read_snapshot  # the older name (`euclid_nb.cli` uses it): read and validate a snapshot of any kind
 
-def snapshot_io(method: str):
-    "(save, load, finetune) functions for `method`'s snapshots."
-    return SNAPSHOT_IO[DDPG_SNAPSHOT_FORMAT if method == "ddpg" else SNAPSHOT_FORMAT]
-
-def open_snapshot(path) -> dict:
-    "Load and validate a snapshot of any method (EUCLID or DDPG); `SnapshotError` for anything else."
-    path = Path(path)
-    if not path.is_file(): raise SnapshotError(f"{path}: no such snapshot file")
-    try: fmt = torch.load(path, map_location="cpu", weights_only=True).get("format")
-    except Exception: fmt = None
-    return SNAPSHOT_IO.get(fmt, SNAPSHOT_IO[SNAPSHOT_FORMAT])[1](path)  # the EUCLID loader explains what is wrong
-
-def finetune_config(snap: dict, # from `open_snapshot`
+def finetune_config(snap: dict, # from `euclid_nb.snapshot.read_snapshot`
                     profile: str, # the fine-tuning run's profile (its train/planner/finetune sections)
                     task: str, # downstream task
                     seed: int = 0, # run seed
@@ -158,11 +147,10 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
     # -- everything that can refuse the run comes first: a refused run leaves no file behind
     if cfg.train.threads: torch.set_num_threads(cfg.train.threads)
     device = resolve_device(cfg.train.device)
-    save_snap, _, finetune = snapshot_io(cfg.method)
     snap = None
     if mode == "finetune":
         if snapshot is None: raise ValueError("fine-tuning needs a snapshot")
-        snap = open_snapshot(snapshot)
+        snap = read_snapshot(snapshot)
     if mode == "pretrain" and cfg.domain not in PRETRAIN_TASKS:
         raise ConfigError(f"domain: {cfg.domain!r} is not one of {tuple(PRETRAIN_TASKS)}")
     task = PRETRAIN_TASKS[cfg.domain] if mode == "pretrain" else cfg.task
@@ -178,7 +166,7 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
         if (snap["obs_dim"], snap["action_dim"]) != (obs_dim, action_dim):
             raise ValueError(f"snapshot was pre-trained on {snap['domain']} ({snap['obs_dim']}, {snap['action_dim']}), "
                              f"task {task} has ({obs_dim}, {action_dim})")
-        agent = finetune(snap, cfg, device=device)
+        agent = finetune_from_snapshot(snap, cfg, device=device)
     else: agent = AGENTS[cfg.method](obs_dim, action_dim, cfg, mode=mode, domain=domain, device=device)
     steps_per_ep = _steps_per_episode(env, cfg)
     if agent.update_horizon >= steps_per_ep:
@@ -200,10 +188,10 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
         evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
         st, heads = _resume(out, agent, buffer, evals, trains)
         return _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env, eval_envs, task, domain,
-                     steps_per_ep, evals, trains, st, heads, save_snap, device)
+                     steps_per_ep, evals, trains, st, heads, device)
 
 def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env, eval_envs, task, domain, steps_per_ep,
-          evals, trains, st, heads, save_snap, device) -> Path:
+          evals, trains, st, heads, device) -> Path:
     "The episodes of `run`, from the state `st` on; Ctrl-C, SIGTERM and a full disk end it with a `RunError`."
     ckpt = out / "checkpoint.pt"
     def checkpoint():
@@ -286,7 +274,7 @@ def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env,
             say(f"frame {st.frame} episode {st.episode - 1} return {ep_return:.1f} {fps:.0f} frames/s")
             for f in [f for f in snaps_due if f <= st.frame]:
                 if not (out / f"snapshot_{f}.pt").exists():  # a snapshot once written is never rewritten
-                    save_snap(agent, out / f"snapshot_{f}.pt", frames=st.frame, domain=domain)
+                    save_snapshot(agent, out / f"snapshot_{f}.pt", frames=st.frame, domain=domain)
                 snaps_due.remove(f)
             st.wall_s = time.time() - t0
             if st.frame - last_ckpt >= cfg.train.checkpoint_every_frames or st.frame >= budget:

@@ -16,14 +16,15 @@ from tqdm.auto import tqdm
 from .config import Config, resolve_device, set_seed
 from .envs import make_env, domain_of, TASKS
 from .agent import select_head
-from .train import open_snapshot, finetune_config, snapshot_io, action_repeat, evaluate
+from .train import finetune_config, action_repeat, evaluate
+from .snapshot import read_snapshot, finetune_from_snapshot
 from .rundir import check_out_dir, open_run_dir, prepare_run_dir, snapshot_ref, atomic_write
 
 # %% auto #0
 __all__ = ['zero_shot_returns', 'run_zero_shot', 'load_zero_shot', 'plot_zero_shot']
 
 # %% ../nbs/13_zero_shot.ipynb #0f4668e8
-def zero_shot_returns(agent, # a fine-tuning agent built from a snapshot (`finetune_config` + the method's finetune)
+def zero_shot_returns(agent, # a fine-tuning agent built from a snapshot (`finetune_config`, then `finetune_from_snapshot`)
                       task: str, # downstream task of the snapshot's domain
                       cfg: Config, # the agent's config (seeds, episode length)
                       episodes: int = 5, # evaluation episodes per head
@@ -49,7 +50,7 @@ def run_zero_shot(snapshot, # a pre-training snapshot file
                  ) -> dict:
     "Measure every head's zero-shot return on every task; returns (and writes) the `zero_shot.json` contents."
     if episodes < 1: raise ValueError(f"episodes must be >= 1, got {episodes}")
-    snap = open_snapshot(snapshot)
+    snap = read_snapshot(snapshot)
     tasks = list(tasks or [t for t in TASKS if domain_of(t) == snap["domain"]])
     for t in tasks:
         if t not in TASKS: raise ValueError(f"unknown task {t!r}; valid tasks: {', '.join(TASKS)}")
@@ -58,7 +59,7 @@ def run_zero_shot(snapshot, # a pre-training snapshot file
     out = check_out_dir(out)
     if cfg.train.threads: torch.set_num_threads(cfg.train.threads)
     set_seed(cfg.seed)
-    agent = snapshot_io(cfg.method)[2](snap, cfg, device=resolve_device(cfg.train.device))
+    agent = finetune_from_snapshot(snap, cfg, device=resolve_device(cfg.train.device))
     with open_run_dir(out):  # files only once the run can start; one process per folder
         prepare_run_dir(out, cfg, {"mode": "zero_shot", "snapshot": snapshot_ref(snapshot, out),
                                    "tasks": list(tasks), "episodes": episodes})

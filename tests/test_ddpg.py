@@ -7,8 +7,8 @@ import torch
 
 from euclid_nb.buffer import ReplayBuffer
 from euclid_nb.config import make_config
-from euclid_nb.ddpg import (DDPGAgent, finetune_ddpg_agent, load_ddpg_snapshot, save_ddpg_snapshot,
-                            validate_ddpg_snapshot, ddpg_snapshot)
+from euclid_nb.ddpg import DDPGAgent, finetune_ddpg_agent
+from euclid_nb.snapshot import read_snapshot, save_snapshot, validate_snapshot
 from euclid_nb.envs import make_env, PRETRAIN_TASKS
 
 torch.set_num_threads(1)
@@ -50,7 +50,7 @@ def test_pretrain_every_method(method, transition):
     assert all(np.isfinite(list(m.values())).all() for m in ms)
     assert all(m["batch_reward"] == m["intrinsic_reward"] for m in ms)
     if method == "random": assert agent.acts_randomly and all(m["intrinsic_reward"] == 0 for m in ms)
-    validate_ddpg_snapshot(ddpg_snapshot(agent, frames=80))
+    assert validate_snapshot(agent.snapshot(frames=80))["kind"] == "ddpg"
 
 
 def test_pretrain_snapshot_finetune_walker(tmp_path):
@@ -64,8 +64,8 @@ def test_pretrain_snapshot_finetune_walker(tmp_path):
     collect(pre, env, buf, 60, cfg, "pretrain", seed_steps=10)
     skills = buf.sample(200, 1).extras["skill"][0]
     assert len({tuple(s.tolist()) for s in skills}) > 1  # skills were resampled
-    save_ddpg_snapshot(pre, tmp_path / "snapshot_60.pt", frames=60)
-    snap = load_ddpg_snapshot(tmp_path / "snapshot_60.pt")
+    save_snapshot(pre, tmp_path / "snapshot_60.pt", frames=60)
+    snap = read_snapshot(tmp_path / "snapshot_60.pt")
     ft = finetune_ddpg_agent(snap, cfg)
     assert torch.equal(ft.skill, torch.eye(pre.skill_dim)[0])
     task_env = make_env("walker_stand", seed=1, action_repeat=1)
@@ -99,8 +99,8 @@ def test_cuda(method, tmp_path):
     sd = pre.state_dict()
     pre2 = DDPGAgent(6, 2, cfg, mode="pretrain", device=dev); pre2.load_state_dict(sd)
     assert torch.equal(pre2.actor.trunk[0].weight, pre.actor.trunk[0].weight)
-    save_ddpg_snapshot(pre, tmp_path / "s.pt", frames=60)
-    ft = finetune_ddpg_agent(load_ddpg_snapshot(tmp_path / "s.pt"), cfg, device=dev)
+    save_snapshot(pre, tmp_path / "s.pt", frames=60)
+    ft = finetune_ddpg_agent(read_snapshot(tmp_path / "s.pt"), cfg, device=dev)
     assert next(ft.actor.parameters()).is_cuda
     assert ft.act(np.zeros(6)).shape == (2,)
 
