@@ -76,6 +76,12 @@ class Agent(LoopAgent):
 
     seed_burst = True  # TD-MPC: when the seed frames end, one update per seed step at once
 
+    def seeds_randomly(self, frame: int, selecting: bool = False) -> bool:
+        "Fine-tuning with `finetune.seed_actions=random`: uniform actions from the end of head selection to the first update."
+        if self.mode == "finetune" and self.cfg.finetune.seed_actions == "random":
+            return not selecting and frame < self.learning_starts
+        return frame < self.random_frames
+
     @property
     def update_horizon(self) -> int:
         "Transitions per sampled sub-trajectory."

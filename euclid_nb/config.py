@@ -101,7 +101,8 @@ class PretrainConfig:
 @dataclass
 class FinetuneConfig:
     "Fine-tuning from a snapshot with zero-shot head selection."
-    head_selection_frames: int = 4000  # one episode per head within the first 4000 frames (seed data)
+    head_selection_frames: int = 4000  # Table 5's 4000 FT seed steps: one zero-shot episode per head, then seed data until here; no update before
+    seed_actions: str = "agent"  # the seed frames after the head-selection episodes: agent (the pre-trained planner, the paper's "warm-start") | random (uniform, as TD-MPC's seed steps)
     reuse_encoder: bool = True
     reuse_dynamics: bool = True
     reuse_reward: bool = True
@@ -248,8 +249,9 @@ def validate(cfg: Config) -> Config:
                        ("phase_policy", cfg.pretrain.phase_policy, ("start", "end")),
                        ("head_training", cfg.pretrain.head_training, ("phase", "tag")),
                        ("skill_resampling", cfg.finetune.skill_resampling, ("auto", "resample", "fixed")),
+                       ("seed_actions", cfg.finetune.seed_actions, ("agent", "random")),
                        ("cic_nce", cfg.explore.cic_nce, ("cic", "softmax")), ("cic_knn_rms", cfg.explore.cic_knn_rms, ("var", "mean"))):
-        sec = "finetune" if key == "skill_resampling" else "explore" if key.startswith("cic_") else "pretrain"
+        sec = "finetune" if key in ("skill_resampling", "seed_actions") else "explore" if key.startswith("cic_") else "pretrain"
         _check(v in ok, f"{sec}.{key}", f"must be one of {ok}, got {v!r}")
     _check(cfg.pretrain.diversity_sign in (1, -1), "pretrain.diversity_sign", f"must be +1 or -1, got {cfg.pretrain.diversity_sign!r}")
     snaps = tuple(cfg.pretrain.snapshot_frames)

@@ -44,6 +44,12 @@ class LoopAgent:
         "Frames collected before the first update."
         raise NotImplementedError
 
+    def seeds_randomly(self, frame: int, # environment frames so far
+                       selecting: bool = False, # this episode is a zero-shot head-selection episode
+                      ) -> bool:
+        "Whether the action at `frame` is a uniform random seed action (default: the first `random_frames`)."
+        return frame < self.random_frames
+
     @property
     def update_horizon(self) -> int:
         "Transitions per sampled sub-trajectory (the replay sample length)."

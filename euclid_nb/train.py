@@ -243,7 +243,7 @@ def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env,
             for step in range(steps_per_ep):
                 if agent.explore is not None and agent.skill_dim and resamples_skill and step % cfg.explore.skill_every_steps == 0:
                     agent.skill = agent.explore.sample_skill(1)[0].to(device)
-                a = agent.act(ts.observation, eval_mode=selecting, frame=st.frame, random=st.frame < agent.random_frames)
+                a = agent.act(ts.observation, eval_mode=selecting, frame=st.frame, random=agent.seeds_randomly(st.frame, selecting))
                 ts = env.step(a)
                 r = float(ts.reward or 0.0); ep_return += r
                 ep_task_reward += float(getattr(env, "last_task_reward", 0.0) or 0.0)
