@@ -149,6 +149,7 @@ class DDPGConfig:
     seed_frames: int = 4000
     intrinsic_transition: str = "nstep"  # pre-training reward. nstep (URLB): r_int(s_t, a_t, s_{t+n}) stands for the whole n-step reward; step: sum_k gamma^k r_int(s_{t+k}, a_{t+k}, s_{t+k+1})
     apt_icm: bool = True  # APT: kNN on an ICM-trained representation of width explore.apt_rep_dim (URLB's APT); False: on raw observations
+    apt_reward_state: str = "obs"  # APT with ICM: the kNN reward of rep(obs_t) (URLB's icm_apt.compute_intr_reward) | next_obs: of rep(obs_{t+n}), the state reached
     finetune_critic_heads: bool = False  # fine-tuning copies the critic trunk (URLB's init_critic); True: the twin Q heads too
     finetune_target: str = "fresh"  # fresh: the target critic keeps its fresh weights at fine-tuning (URLB's init_from); copy: it starts as the loaded critic
 
@@ -250,8 +251,10 @@ def validate(cfg: Config) -> Config:
                        ("head_training", cfg.pretrain.head_training, ("phase", "tag")),
                        ("skill_resampling", cfg.finetune.skill_resampling, ("auto", "resample", "fixed")),
                        ("seed_actions", cfg.finetune.seed_actions, ("agent", "random")),
+                       ("apt_reward_state", cfg.ddpg.apt_reward_state, ("obs", "next_obs")),
                        ("cic_nce", cfg.explore.cic_nce, ("cic", "softmax")), ("cic_knn_rms", cfg.explore.cic_knn_rms, ("var", "mean"))):
-        sec = "finetune" if key in ("skill_resampling", "seed_actions") else "explore" if key.startswith("cic_") else "pretrain"
+        sec = ("finetune" if key in ("skill_resampling", "seed_actions") else "explore" if key.startswith("cic_")
+               else "ddpg" if key == "apt_reward_state" else "pretrain")
         _check(v in ok, f"{sec}.{key}", f"must be one of {ok}, got {v!r}")
     _check(cfg.pretrain.diversity_sign in (1, -1), "pretrain.diversity_sign", f"must be +1 or -1, got {cfg.pretrain.diversity_sign!r}")
     snaps = tuple(cfg.pretrain.snapshot_frames)

@@ -194,7 +194,10 @@ def intrinsic_reward(self: DDPGAgent, batch, # a `Batch` of `n`-step windows
         metrics.update({f"explore_{k}": v for k, v in m.items()})
     metrics.update({f"explore_{k}": v for k, v in self.explore.update(_transitions(self, *first)).items()})
     with torch.no_grad():
-        r = self.explore.reward(_transitions(self, *every))
+        tr = _transitions(self, *every)
+        if self.icm is not None and self.cfg.ddpg.apt_reward_state == "obs":  # URLB's icm_apt: the kNN of rep(obs_t)
+            tr = Transitions(obs=tr.obs, action=tr.action, next_obs=tr.obs, skill=tr.skill)
+        r = self.explore.reward(tr)
         if self.cfg.ddpg.intrinsic_transition == "step": r = nstep_return(r.view(n, B), self.cfg.ddpg.gamma)
     metrics["intrinsic_reward"] = r.mean().item()
     return r, metrics
