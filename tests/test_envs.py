@@ -2,12 +2,12 @@
 (recomputed from the raw MuJoCo state), determinism, agreement with the stock dm_control tasks, and a clean import."""
 import math, os, subprocess, sys
 
-import mujoco
 import numpy as np
 import pytest
 from dm_env import specs
 
 from euclid_nb import envs as E
+from euclid_nb.testing import REWARD_CHECKS, reward_pairs
 
 EXPECTED = {"walker": (24, 6, 1000, 2), "quadruped": (78, 12, 1000, 4), "jaco": (55, 9, 250, 2),
             "humanoid": (67, 21, 1000, 2)}  # obs dim, action dim, episode frames, default action repeat
@@ -52,76 +52,16 @@ def test_episode_length_other_repeats(repeat):
 
 # ---- custom rewards against their formulas ---------------------------------------------------------------------
 
-_SCALE = math.sqrt(-2 * math.log(0.1))
+# the formulas, the kicks and the stepping loop are shared with notebook 01_envs: euclid_nb.testing (08c_testing)
 
-def tol_gauss_above(x, lo, margin):
-    return 1.0 if x >= lo else math.exp(-0.5 * ((lo - x) / margin * _SCALE) ** 2)
-
-def tol_linear_above(x, lo, margin, v):
-    return 1.0 if x >= lo else max(0.0, 1.0 - (lo - x) / margin * (1 - v))
-
-def fresh_data(physics):
-    m = physics.model.ptr
-    d = mujoco.MjData(m)
-    d.qpos[:], d.qvel[:] = physics.data.qpos, physics.data.qvel
-    mujoco.mj_forward(m, d); mujoco.mj_subtreeVel(m, d)
-    return d
-
-def walker_flip_formula(d):
-    torso = d.body("torso")
-    stand = (3 * tol_gauss_above(torso.xpos[2], 1.2, 0.6) + (1 + torso.xmat[8]) / 2) / 4
-    return stand * (5 * tol_linear_above(torso.subtree_angmom[1], 5, 5, 0) + 1) / 6
-
-def quadruped_formula(jump):
-    def f(d):
-        torso = d.body("torso")
-        up = tol_linear_above(torso.xmat[8], 1, 2, 0)
-        return up * (tol_linear_above(torso.subtree_com[2], 1, 1, 0.5) if jump else 1.0)
-    return f
-
-def jaco_formula(d):
-    dist = np.linalg.norm(d.site("jaco_arm/jaco_hand/pinchsite").xpos - d.body("duplo2x4/").xpos)
-    return 1.0 if dist <= 0.05 else math.exp(-0.5 * ((dist - 0.05) / 0.05 * _SCALE) ** 2)
-
-def kick_walker(physics, rng):
-    with physics.reset_context():
-        physics.data.qvel[:] = rng.normal(0, 3, physics.model.nv); physics.data.qvel[2] = rng.uniform(-20, 40)
-        physics.data.qpos[0] += rng.uniform(0, 1)
-
-def kick_quadruped(physics, rng):
-    with physics.reset_context():
-        physics.data.qpos[2] += rng.uniform(0, 1.5)
-        q = rng.normal(size=4); physics.data.qpos[3:7] = q / np.linalg.norm(q)
-        physics.data.qvel[:6] = rng.normal(0, 1, 6)
-
-def kick_jaco(physics, rng):
-    with physics.reset_context():
-        tcp = physics.named.data.site_xpos["jaco_arm/jaco_hand/pinchsite"].copy()
-        physics.data.qpos[-7:-4] = tcp + rng.uniform(-0.12, 0.12, 3)
-
-CUSTOM = {"walker_flip": (walker_flip_formula, kick_walker), "quadruped_stand": (quadruped_formula(False), kick_quadruped),
-          "quadruped_jump": (quadruped_formula(True), kick_quadruped),
-          **{t: (jaco_formula, kick_jaco) for t in E.DOMAINS["jaco"]}}
-
-def _rewards(task, steps, seed=0, repeat=1):
-    formula, kick = CUSTOM[task]
-    env, rng = E.make_env(task, seed=seed, action_repeat=repeat), np.random.default_rng(seed)
-    env.reset()
-    out = []
-    for i in range(steps):
-        if i % 4 == 0: kick(env.physics, rng)
-        ts = env.step(rng.uniform(-1, 1, env.action_spec().shape))
-        out.append((ts.reward, formula(fresh_data(env.physics))))
-    return np.array(out)
-
-@pytest.mark.parametrize("task", list(CUSTOM))
+@pytest.mark.parametrize("task", list(REWARD_CHECKS))
 def test_custom_reward_formula(task):
-    r = _rewards(task, 32)
+    r = reward_pairs(task, 32)
     np.testing.assert_allclose(r[:, 0], r[:, 1], rtol=0, atol=1e-9)
     assert r[:, 0].max() > 0.5 and r[:, 0].min() < 0.4, (r[:, 0].min(), r[:, 0].max())  # not a trivial range
 
 def test_jump_term_is_exercised():
-    stand, jump = _rewards("quadruped_stand", 32)[:, 0], _rewards("quadruped_jump", 32)[:, 0]
+    stand, jump = reward_pairs("quadruped_stand", 32)[:, 0], reward_pairs("quadruped_jump", 32)[:, 0]
     assert np.all(jump <= stand + 1e-12) and np.any(jump < stand - 1e-3) and np.any(np.isclose(jump, stand))
 
 

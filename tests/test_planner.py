@@ -3,14 +3,7 @@ import pytest
 import torch
 from euclid_nb.config import PlannerConfig, make_config
 from euclid_nb.planner import Planner, StubModel, bench_planner
-
-
-class Bandit:
-    "The latent is the best action; reward -|a - z|^2; Q = 0; policy 0."
-    def next(self, z, a, head=0): return z
-    def reward(self, z, a): return -((a - z) ** 2).sum(-1)
-    def Q(self, z, a, cond=None): return torch.zeros(len(z)), torch.zeros(len(z))
-    def pi(self, z, std=0.0, cond=None): return torch.zeros_like(z)
+from euclid_nb.testing import Bandit  # shared with notebook 08_planner
 
 
 class Flaky(StubModel):
