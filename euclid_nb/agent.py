@@ -18,11 +18,11 @@ from .nets import resolve_precision, autocast
 from .planner import Planner
 from .diversity import PolicyEnsemble, diversity_loss
 from .intrinsic import Transitions, make_intrinsic
-from .loop_agent import LoopAgent, check_mode
+from .loop_agent import LoopAgent, check_mode, select_head
 from .snapshot import make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
-__all__ = ['REUSABLE', 'pretrain_policy_std', 'latent_dim_for', 'Agent', 'phase_at', 'finetune_agent', 'select_head']
+__all__ = ['REUSABLE', 'pretrain_policy_std', 'latent_dim_for', 'Agent', 'phase_at', 'finetune_agent']
 
 # %% ../nbs/09_agent.ipynb #1c8956c4
 def pretrain_policy_std(cfg: Config) -> float:
@@ -62,6 +62,7 @@ class Agent(LoopAgent):
         self.phase = 0  # current pre-training phase h (0-based); the dynamics head used when acting/fine-tuning
         self.head = 0
         self.skill = None  # current skill [skill_dim] (DIAYN/CIC), or None
+        self.snapshot_policies = []  # fine-tuning: pre-training policy h for head h (`finetune_agent`)
 
     # -- what the training loop asks of an agent (`euclid_nb.loop_agent.LoopAgent`)
     @property
@@ -88,9 +89,18 @@ class Agent(LoopAgent):
         return self.cfg.model.horizon
 
     @property
-    def selects_head(self) -> bool:
-        "Fine-tuning starts with one zero-shot episode per head (EUCLID's multi-choice learning)."
-        return self.mode == "finetune"
+    def per_alpha(self) -> float:
+        "TD-MPC's prioritised replay exponent (`model.per_alpha`)."
+        return self.cfg.model.per_alpha
+
+    @property
+    def selection_episodes(self) -> int:
+        "Fine-tuning starts with one zero-shot episode per head (EUCLID's multi-choice learning); 0 otherwise."
+        return len(self.snapshot_policies)
+
+    def run_info(self) -> dict:
+        "The precisions the run resolved `train.precision` and `planner.precision` to (for `config.json`)."
+        return {"resolved_precision": {"train": self.precision, "planner": self.planner.precision}}
 
 # %% ../nbs/09_agent.ipynb #023d1fb5
 @torch.no_grad()
@@ -114,7 +124,7 @@ def act_batch(self: Agent, obs: torch.Tensor, # [B, obs_dim] on the agent's devi
 
 @patch
 def begin_episode(self: Agent):
-    "Reset the planner's warm start (and nothing else: skills are resampled by the loop)."
+    "Reset the planner's warm start (and nothing else: skills are resampled in `on_step`)."
     self.planner.reset()
 
 # %% ../nbs/09_agent.ipynb #2e18b483
@@ -191,6 +201,18 @@ def begin_phase(self: Agent, h: int):
     self.head = self.phase
 
 @patch
+def episode_phase(self: Agent, frame: int, # environment frames when the episode starts
+                 ) -> int:
+    "Pre-training: the phase that collects data at `frame` (the transitions' tag); 0 otherwise."
+    return phase_at(self.cfg, frame) if self.mode == "pretrain" else 0
+
+@patch
+def on_episode_start(self: Agent, frame: int, # environment frames so far
+                    ):
+    "Pre-training: enter the phase of `frame` before its episode (`begin_phase`); nothing otherwise."
+    if self.mode == "pretrain": self.begin_phase(self.episode_phase(frame))
+
+@patch
 def phase_policies(self: Agent) -> list[dict]:
     "State dicts of the policies of phases 0..phase, policy h for head h (start: the copies in S; end: S, then the live one)."
     members = [copy.deepcopy(p.state_dict()) for p in self.policies.members]
@@ -261,11 +283,6 @@ def use_head(self: Agent, h: int):
     "Plan with dynamics head `h`, guided by (a fresh copy of) pre-training policy `h`."
     self.head = h
     self.model.policy.load_state_dict(self.snapshot_policies[h])
-
-def select_head(returns: list[float]) -> int:
-    "The head with the highest zero-shot extrinsic return (the first on ties)."
-    if not len(returns): raise ValueError("select_head needs at least one head's return")
-    return int(np.argmax(np.asarray(returns, dtype=np.float64)))
 
 register_kind("euclid", fields={"num_phases": 1}, entries=("model", "policies", "explore"), reference=_reference,
               finetune=finetune_agent)

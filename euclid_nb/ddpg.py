@@ -120,7 +120,7 @@ class DDPGAgent(LoopAgent):
         self.critic_target.load_state_dict(self.critic.state_dict()); self.critic_target.requires_grad_(False)
         self.actor_opt = adam(self.actor.parameters(), lr=c.lr)
         self.critic_opt = adam(self.critic.parameters(), lr=c.lr)
-        self.skill = None  # current skill [skill_dim] (DIAYN/CIC), set by the loop (pre-training) or `finetune_ddpg_agent`
+        self.skill = None  # current skill [skill_dim] (DIAYN/CIC), drawn in `on_step` or fixed by `finetune_ddpg_agent`
         self.head, self.phase = 0, 0  # one policy, no dynamics heads
         self.calls, self.updates = 0, 0  # `update` calls and the updates actually made
 
@@ -136,7 +136,9 @@ class DDPGAgent(LoopAgent):
         return self.cfg.ddpg.seed_frames
 
     seed_burst = False  # URLB makes no catch-up updates after the seed frames
-    selects_head = False  # one policy, no dynamics heads
+    skill_resampling_auto = True  # URLB redraws DIAYN skills every `explore.skill_every_steps` while fine-tuning too
+    horizon_setting = "ddpg.nstep"  # `update_horizon` is the n of the n-step return
+    default_action_repeat = 1  # URLB acts on every frame
 
     @property
     def update_horizon(self) -> int:

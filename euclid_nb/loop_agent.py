@@ -1,5 +1,6 @@
 """What the training loop asks of an agent: the base class that EUCLID's agent (`euclid_nb.agent`) and URLB's DDPG
-agent (`euclid_nb.ddpg`) both extend, so that neither agent module depends on the other.
+agent (`euclid_nb.ddpg`) both extend, with a hook for every decision a method makes, so that the loop and neither
+agent module depend on each other.
 
 Docs: https://euclid-nb.github.io/euclid_nb/loop_agent.html.md"""
 
@@ -9,9 +10,10 @@ Docs: https://euclid-nb.github.io/euclid_nb/loop_agent.html.md"""
 from __future__ import annotations
 import numpy as np
 import torch
+from fastcore.basics import patch
 
 # %% auto #0
-__all__ = ['MODES', 'check_mode', 'LoopAgent']
+__all__ = ['MODES', 'check_mode', 'LoopAgent', 'select_head']
 
 # %% ../nbs/08a_loop_agent.ipynb #36973107
 MODES = ("scratch", "pretrain", "finetune")
@@ -26,8 +28,12 @@ class LoopAgent:
     mode: str = "scratch"  # one of `MODES`
     explore = None  # the intrinsic-reward module, or None
     skill_dim: int = 0  # width of the skill the policy is conditioned on (DIAYN/CIC), 0 for none
+    skill = None  # the current skill [skill_dim], or None
+    head: int = 0  # the dynamics head the agent acts with (logged in train.csv)
     seed_burst: bool = False  # when the random frames end, make one update per agent step so far at once (TD-MPC)
-    selects_head: bool = False  # the run starts with one zero-shot episode per dynamics head (EUCLID fine-tuning)
+    horizon_setting: str = "model.horizon"  # the setting that sets `update_horizon` (named when it is too long)
+    default_action_repeat: int | None = None  # frames per action when `env.action_repeat=0` (None: the domain's)
+    per_alpha: float = 0.0  # prioritised replay's exponent (0: uniform sampling)
 
     @property
     def acts_randomly(self) -> bool:
@@ -55,6 +61,10 @@ class LoopAgent:
         "Transitions per sampled sub-trajectory (the replay sample length)."
         raise NotImplementedError
 
+    def run_info(self) -> dict:
+        "What the agent adds to the run's `config.json` (nothing by default)."
+        return {}
+
     @torch.no_grad()
     def act(self, obs: np.ndarray, # [obs_dim] or [B, obs_dim]
             eval_mode: bool = False, # no exploration noise
@@ -74,12 +84,6 @@ class LoopAgent:
         "The agent's actions for a batch `obs` `[B, obs_dim]` on its device (before clamping)."
         raise NotImplementedError
 
-    def begin_episode(self):
-        "Called before every episode (training and evaluation); nothing by default."
-
-    def begin_phase(self, h: int):
-        "Called before every pre-training episode with its phase `h`; nothing by default (one policy, no heads)."
-
     def update(self, buffer) -> dict:
         "Learn from `buffer` (a `ReplayBuffer`) once per agent step; the metrics, `{}` when the agent skipped the call."
         raise NotImplementedError
@@ -95,3 +99,65 @@ class LoopAgent:
     def snapshot(self, frames: int, domain: str | None = None) -> dict:
         "The pre-training snapshot dict (`euclid_nb.snapshot.make_snapshot`) after `frames` frames."
         raise NotImplementedError
+
+# %% ../nbs/08a_loop_agent.ipynb #b2c1d3e4
+@patch
+def on_episode_start(self: LoopAgent, frame: int, # environment frames so far
+                    ):
+    "Called before every training episode (after `begin_episode`); nothing by default."
+
+@patch
+def begin_episode(self: LoopAgent):
+    "Called before every episode (training and evaluation); nothing by default."
+
+@patch
+def episode_phase(self: LoopAgent, frame: int, # environment frames when the episode starts
+                 ) -> int:
+    "The tag stored with the transitions of an episode that starts at `frame` (default 0: one phase)."
+    return 0
+
+LoopAgent.skill_resampling_auto = False  # `finetune.skill_resampling=auto` resamples DIAYN skills when fine-tuning
+
+@patch(as_prop=True)
+def resamples_skill(self: LoopAgent) -> bool:
+    "Whether `on_step` draws new skills: pre-training with a skill; DIAYN fine-tuning as `finetune.skill_resampling` says."
+    if not self.skill_dim or self.explore is None: return False
+    if self.mode == "pretrain": return True
+    how = self.cfg.finetune.skill_resampling
+    return (self.mode == "finetune" and self.cfg.explore.method == "diayn" and
+            (how == "resample" or (how == "auto" and self.skill_resampling_auto)))
+
+@patch
+def on_step(self: LoopAgent, step: int, # agent steps so far in this episode
+           ):
+    "Called before every action of a training episode: a new skill every `explore.skill_every_steps` if `resamples_skill`."
+    if self.resamples_skill and step % self.cfg.explore.skill_every_steps == 0:
+        self.skill = self.explore.sample_skill(1)[0].to(self.device)
+
+@patch
+def transition_fields(self: LoopAgent) -> dict | None:
+    "The replay's per-transition vectors, name -> width (`ReplayBuffer`'s `extras`): the skill, if any."
+    return {"skill": self.skill_dim} if self.skill_dim else None
+
+@patch
+def transition_extras(self: LoopAgent) -> dict:
+    "The vectors stored with the next transition, as `transition_fields` declares them."
+    return {"skill": self.skill.cpu().numpy()} if self.skill_dim else {}
+
+# %% ../nbs/08a_loop_agent.ipynb #a7b6c5d4
+def select_head(returns: list[float]) -> int:
+    "The head with the highest zero-shot extrinsic return (the first on ties)."
+    if not len(returns): raise ValueError("select_head needs at least one head's return")
+    return int(np.argmax(np.asarray(returns, dtype=np.float64)))
+
+LoopAgent.selection_episodes = 0  # zero-shot episodes at the start of the run, one per head (0: no head selection)
+
+@patch
+def use_head(self: LoopAgent, h: int):
+    "Act with head `h` from now on; nothing by default (one head)."
+
+@patch
+def choose_head(self: LoopAgent, returns: list[float], # the selection episodes' returns, head by head
+               ) -> int:
+    "The head to keep after the selection episodes (default: `select_head`, the highest return)."
+    return select_head(returns)

@@ -12,12 +12,13 @@ from dataclasses import dataclass, asdict
 from pathlib import Path
 import numpy as np
 import torch
+from fastcore.basics import patch
 from tqdm.auto import tqdm
 from .config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
 from .envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from .buffer import ReplayBuffer
 from .loop_agent import LoopAgent
-from .agent import Agent, select_head, phase_at
+from .agent import Agent
 from .ddpg import DDPGAgent
 from .snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
 from .rundir import (RunError, RunInterrupted, Terminated, CSVLog, atomic_write, check_out_dir, open_run_dir,
@@ -25,7 +26,7 @@ from .rundir import (RunError, RunInterrupted, Terminated, CSVLog, atomic_write,
 
 # %% auto #0
 __all__ = ['AGENTS', 'open_snapshot', 'rng_state', 'set_rng_state', 'evaluate', 'LoopState', 'finetune_config', 'action_repeat',
-           'run']
+           'run', 'TrainLoop']
 
 # %% ../nbs/11_train.ipynb #a2c0736f
 def rng_state() -> dict:
@@ -104,8 +105,8 @@ def _budget(cfg: Config, mode: str) -> int:
     return cfg.pretrain.pretrain_frames if mode == "pretrain" else cfg.train.train_frames
 
 def action_repeat(cfg: Config) -> int | None:
-    "`env.action_repeat`, where 0 means the method's default: URLB's DDPG 1, EUCLID/TD-MPC per domain (None)."
-    return cfg.env.action_repeat or (1 if cfg.method == "ddpg" else None)
+    "`env.action_repeat`, where 0 means the agent's `default_action_repeat`: URLB's DDPG 1, EUCLID/TD-MPC per domain (None)."
+    return cfg.env.action_repeat or AGENTS[cfg.method].default_action_repeat
 
 # %% ../nbs/11_train.ipynb #c0ffee11
 def _checkpoint_note(ckpt: Path, frame: int) -> str:
@@ -170,14 +171,11 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
     else: agent = AGENTS[cfg.method](obs_dim, action_dim, cfg, mode=mode, domain=domain, device=device)
     steps_per_ep = _steps_per_episode(env, cfg)
     if agent.update_horizon >= steps_per_ep:
-        key = "ddpg.nstep" if cfg.method == "ddpg" else "model.horizon"
-        raise ConfigError(f"{key}={agent.update_horizon}: an update samples {agent.update_horizon} consecutive steps, "
+        raise ConfigError(f"{agent.horizon_setting}={agent.update_horizon}: an update samples {agent.update_horizon} consecutive steps, "
                           f"and a {task} episode has only {steps_per_ep} agent steps; use a shorter one")
-    extras = {"skill": agent.skill_dim} if agent.skill_dim else None
-    buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=extras,
-                          per_alpha=cfg.model.per_alpha if cfg.method != "ddpg" else 0.0, per_beta=cfg.model.per_beta)
-    extra = {"mode": mode, **({"snapshot": snapshot_ref(snapshot, out)} if snapshot else {})}
-    if hasattr(agent, "precision"): extra["resolved_precision"] = {"train": agent.precision, "planner": agent.planner.precision}
+    buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=agent.transition_fields(),
+                          per_alpha=agent.per_alpha, per_beta=cfg.model.per_beta)
+    extra = {"mode": mode, **({"snapshot": snapshot_ref(snapshot, out)} if snapshot else {}), **agent.run_info()}
     with open_run_dir(out):
         prepare_run_dir(out, cfg, extra)
         done = finished(out)
@@ -187,111 +185,168 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
         remove_stale_tmp(out)
         evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
         st, heads = _resume(out, agent, buffer, evals, trains)
-        return _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env, eval_envs, task, domain,
-                     steps_per_ep, evals, trains, st, heads, device)
+        loop = TrainLoop(cfg, out, mode, agent, buffer, env, eval_envs, task, evals, trains, st, heads, snapshot, progress)
+        return loop.run(stop_at_frame)
 
-def _loop(cfg, out, mode, snapshot, progress, stop_at_frame, agent, buffer, env, eval_envs, task, domain, steps_per_ep,
-          evals, trains, st, heads, device) -> Path:
-    "The episodes of `run`, from the state `st` on; Ctrl-C, SIGTERM and a full disk end it with a `RunError`."
-    ckpt = out / "checkpoint.pt"
-    def checkpoint():
-        save_checkpoint(ckpt, {"agent": agent.state_dict(), "buffer": buffer.state_dict(), "rng": rng_state(),
-                               "loop": asdict(st), "heads": json.dumps(heads),
-                               "logs": {"eval.csv": evals.text(), "train.csv": trains.text()}})
 
-    budget = _budget(cfg, mode)
-    n_heads = len(agent.snapshot_policies) if agent.selects_head else 0
-    snaps_due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= budget} | {budget}) if mode == "pretrain" else []
-    snaps_due = [f for f in snaps_due if f > st.frame]  # those passed were written before the checkpoint
-    name = f"{cfg.method} {mode} {task} s{cfg.seed}"
-    on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per episode
-    say = (lambda msg: print(f"{name}: {msg}", file=sys.stderr, flush=True)) if progress and not on_terminal else (lambda msg: None)
-    bar = tqdm(total=budget, initial=min(st.frame, budget), unit="frame", disable=not on_terminal, desc=name, dynamic_ncols=True)
-    t0, last_ckpt = time.time() - st.wall_s, st.frame
-    resamples_skill = mode == "pretrain" or (mode == "finetune" and cfg.explore.method == "diayn" and
-        (cfg.finetune.skill_resampling == "resample" or (cfg.finetune.skill_resampling == "auto" and cfg.method == "ddpg")))
-    metrics_sum, n_upd = {}, 0
+# %% ../nbs/11_train.ipynb #7a1c0e02
+class TrainLoop:
+    "The episodes of one run, from the resumed state `st` on: evaluation, episode, update and head-selection steps."
+    def __init__(self, cfg: Config, # the run's config
+                 out: Path, # the run folder (open)
+                 mode: str, # scratch | pretrain | finetune
+                 agent: LoopAgent, buffer: ReplayBuffer,
+                 env, # the training env
+                 eval_envs: list, # one env per evaluation episode (none in pre-training)
+                 task: str, # the training env's task
+                 evals: CSVLog, trains: CSVLog, # eval.csv and train.csv
+                 st: LoopState, # the counters (resumed)
+                 heads: dict, # head selection so far: {"returns": [...], "chosen": head or None} (resumed)
+                 snapshot=None, # fine-tuning: the snapshot file (named in head_selection.json)
+                 progress: bool = True, # a bar on a terminal, one line per episode in a log
+                ):
+        self.cfg, self.out, self.mode, self.agent, self.buffer, self.env, self.eval_envs = cfg, out, mode, agent, buffer, env, eval_envs
+        self.evals, self.trains, self.st, self.heads, self.snapshot = evals, trains, st, heads, snapshot
+        self.domain, self.steps_per_ep, self.budget = domain_of(task), _steps_per_episode(env, cfg), _budget(cfg, mode)
+        self.ckpt = out / "checkpoint.pt"
+        due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= self.budget} | {self.budget}) if mode == "pretrain" else []
+        self.snaps_due = [f for f in due if f > st.frame]  # those passed were written before the checkpoint
+        name = f"{cfg.method} {mode} {task} s{cfg.seed}"
+        on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per episode
+        self.say = (lambda msg: print(f"{name}: {msg}", file=sys.stderr, flush=True)) if progress and not on_terminal else (lambda msg: None)
+        self.bar = tqdm(total=self.budget, initial=min(st.frame, self.budget), unit="frame", disable=not on_terminal,
+                        desc=name, dynamic_ncols=True)
+        self.t0, self.last_ckpt = time.time() - st.wall_s, st.frame
+        self.metrics, self.n_upd = {}, 0  # this episode's summed update metrics and their count
 
-    def do_eval():
-        mean, std = evaluate(agent, eval_envs, cfg, frame=st.frame)
-        evals.append({"frame": st.frame, "episode_return": round(mean, 3), "episode_return_std": round(std, 3),
-                      "wall_s": round(time.time() - t0, 1)})
-        st.eval_rows += 1; st.next_eval = (st.frame // cfg.train.eval_every_frames + 1) * cfg.train.eval_every_frames
-        bar.set_postfix(eval_return=f"{mean:.1f}"); say(f"frame {st.frame} eval return {mean:.1f} +- {std:.1f}")
+    @property
+    def selecting(self) -> bool:
+        "Whether the next episode is a zero-shot head-selection episode (the head is not chosen yet)."
+        return len(self.heads["returns"]) < self.agent.selection_episodes
 
-    def do_updates(n):
-        nonlocal n_upd
-        for _ in range(n):
-            m = agent.update(buffer)
-            if not m: continue  # the agent skipped this call (DDPG updates every `ddpg.update_every_steps`)
-            st.updates += 1; n_upd += 1
-            for k, v in m.items(): metrics_sum[k] = metrics_sum.get(k, 0.0) + float(v)
+    def checkpoint(self):
+        "Write `checkpoint.pt`: agent, replay, RNG states, counters, head selection and the logs so far."
+        save_checkpoint(self.ckpt, {"agent": self.agent.state_dict(), "buffer": self.buffer.state_dict(), "rng": rng_state(),
+                                    "loop": asdict(self.st), "heads": json.dumps(self.heads),
+                                    "logs": {"eval.csv": self.evals.text(), "train.csv": self.trains.text()}})
+        self.last_ckpt = self.st.frame
 
+# %% ../nbs/11_train.ipynb #7a1c0e04
+@patch
+def evaluation_due(self: TrainLoop) -> bool:
+    "An evaluation is due before the next episode (not in pre-training, not while the head is being selected)."
+    return self.mode != "pretrain" and self.st.frame >= self.st.next_eval and not self.selecting
+
+@patch
+def evaluation(self: TrainLoop):
+    "Evaluate the agent now: one row in eval.csv, and the frame of the next evaluation."
+    st, every = self.st, self.cfg.train.eval_every_frames
+    mean, std = evaluate(self.agent, self.eval_envs, self.cfg, frame=st.frame)
+    self.evals.append({"frame": st.frame, "episode_return": round(mean, 3), "episode_return_std": round(std, 3),
+                       "wall_s": round(time.time() - self.t0, 1)})
+    st.eval_rows += 1; st.next_eval = (st.frame // every + 1) * every
+    self.bar.set_postfix(eval_return=f"{mean:.1f}"); self.say(f"frame {st.frame} eval return {mean:.1f} +- {std:.1f}")
+
+# %% ../nbs/11_train.ipynb #7a1c0e06
+@patch
+def episode(self: TrainLoop) -> dict:
+    "One training episode; its return, task reward (pre-training), phase, start time and frame, and whether it selected a head."
+    agent, buffer, env, st = self.agent, self.buffer, self.env, self.st
+    env.reseed(_episode_seed(self.cfg.seed, st.episode)); ts = env.reset()
+    agent.begin_episode(); buffer.start_episode(ts.observation)
+    agent.on_episode_start(st.frame)
+    ep = {"return": 0.0, "task_reward": 0.0, "phase": agent.episode_phase(st.frame), "selecting": self.selecting,
+          "t0": time.time(), "frame0": st.frame}
+    if ep["selecting"]: agent.use_head(len(self.heads["returns"]))  # head h's zero-shot episode
+    self.metrics, self.n_upd = {}, 0
+    for step in range(self.steps_per_ep):
+        agent.on_step(step)
+        a = agent.act(ts.observation, eval_mode=ep["selecting"], frame=st.frame,
+                      random=agent.seeds_randomly(st.frame, ep["selecting"]))
+        ts = env.step(a)
+        r = float(ts.reward or 0.0); ep["return"] += r
+        ep["task_reward"] += float(getattr(env, "last_task_reward", 0.0) or 0.0)
+        buffer.add(a, r, ts.observation, tag=ep["phase"], **agent.transition_extras())
+        st.frame += env.action_repeat; self.bar.update(env.action_repeat)
+        if not ep["selecting"]: self.updates(step)
+        if ts.last() or st.frame >= self.budget: break
+    return ep
+
+# %% ../nbs/11_train.ipynb #7a1c0e08
+@patch
+def updates(self: TrainLoop, step: int, # the agent step just taken in this episode
+           ):
+    "The updates due after agent step `step`: none, one, or (the first time, `seed_burst`) one per agent step so far."
+    agent, st = self.agent, self.st
+    if not (st.frame >= agent.learning_starts and self.buffer.can_sample(agent.update_horizon)
+            and step % self.cfg.train.update_every_steps == 0): return
+    burst = agent.seed_burst and not st.seeding_done
+    st.seeding_done = True
+    for _ in range(max(1, st.frame // self.env.action_repeat) if burst else 1):  # TD-MPC: one per seed step
+        m = agent.update(self.buffer)
+        if not m: continue  # the agent skipped this call
+        st.updates += 1; self.n_upd += 1
+        for k, v in m.items(): self.metrics[k] = self.metrics.get(k, 0.0) + float(v)
+
+# %% ../nbs/11_train.ipynb #7a1c0e0a
+@patch
+def head_selection(self: TrainLoop, ret: float, # the return of the selection episode just run
+                  ):
+    "Keep a selection episode's return; after the last one, let the agent choose its head and write head_selection.json."
+    h = self.heads
+    h["returns"].append(ret)
+    if len(h["returns"]) < self.agent.selection_episodes: return
+    h["chosen"] = self.agent.choose_head(h["returns"]); self.agent.use_head(h["chosen"])
+    atomic_write(self.out / "head_selection.json", json.dumps(
+        {"zero_shot_returns": h["returns"], "chosen_head": h["chosen"], "frames": self.st.frame,
+         "snapshot": snapshot_ref(self.snapshot, self.out)}, indent=2))
+
+# %% ../nbs/11_train.ipynb #7a1c0e0c
+@patch
+def end_episode(self: TrainLoop, ep: dict, # from `TrainLoop.episode`
+               ) -> bool:
+    "Log the episode, write the snapshots due; whether a checkpoint is due."
+    st = self.st
+    fps = (st.frame - ep["frame0"]) / max(time.time() - ep["t0"], 1e-9)
+    row = {"frame": st.frame, "episode": st.episode, "episode_return": round(ep["return"], 3), "fps": round(fps, 1),
+           "updates": st.updates, "head": self.agent.head}
+    if self.mode == "pretrain": row.update(phase=ep["phase"], task_reward=round(ep["task_reward"], 3))
+    row.update({k: round(v / max(self.n_upd, 1), 5) for k, v in self.metrics.items()})
+    self.trains.append(row); st.train_rows += 1; st.episode += 1
+    self.bar.set_postfix(ret=f"{ep['return']:.1f}", fps=f"{fps:.0f}")
+    self.say(f"frame {st.frame} episode {st.episode - 1} return {ep['return']:.1f} {fps:.0f} frames/s")
+    for f in [f for f in self.snaps_due if f <= st.frame]:
+        if not (self.out / f"snapshot_{f}.pt").exists():
+            save_snapshot(self.agent, self.out / f"snapshot_{f}.pt", frames=st.frame, domain=self.domain)
+        self.snaps_due.remove(f)
+    st.wall_s = time.time() - self.t0
+    return st.frame - self.last_ckpt >= self.cfg.train.checkpoint_every_frames or st.frame >= self.budget
+
+@patch
+def run(self: TrainLoop, stop_at_frame: int | None = None, # stop (as if killed) after the first checkpoint at or past this frame
+       ) -> Path:
+    "Run the episodes to the budget, then the last evaluation and `done.json`; the run folder."
+    st = self.st
     try:
-        while st.frame < budget:
-            head_known = not agent.selects_head or heads["chosen"] is not None
-            if mode != "pretrain" and st.frame >= st.next_eval and head_known: do_eval()
-            # -- one episode
-            env.reseed(_episode_seed(cfg.seed, st.episode)); ts = env.reset()
-            agent.begin_episode(); buffer.start_episode(ts.observation)
-            tag = phase_at(cfg, st.frame) if mode == "pretrain" else 0
-            if mode == "pretrain": agent.begin_phase(tag)
-            selecting = agent.selects_head and len(heads["returns"]) < n_heads
-            if selecting: agent.use_head(len(heads["returns"]))
-            ep_return, ep_task_reward, ep_t0, ep_f0 = 0.0, 0.0, time.time(), st.frame
-            metrics_sum, n_upd = {}, 0
-            for step in range(steps_per_ep):
-                if agent.explore is not None and agent.skill_dim and resamples_skill and step % cfg.explore.skill_every_steps == 0:
-                    agent.skill = agent.explore.sample_skill(1)[0].to(device)
-                a = agent.act(ts.observation, eval_mode=selecting, frame=st.frame, random=agent.seeds_randomly(st.frame, selecting))
-                ts = env.step(a)
-                r = float(ts.reward or 0.0); ep_return += r
-                ep_task_reward += float(getattr(env, "last_task_reward", 0.0) or 0.0)
-                kw = {"skill": agent.skill.cpu().numpy()} if agent.skill_dim else {}
-                buffer.add(a, r, ts.observation, tag=tag, **kw)
-                st.frame += env.action_repeat; bar.update(env.action_repeat)
-                if (st.frame >= agent.learning_starts and head_known and buffer.can_sample(agent.update_horizon)
-                        and step % cfg.train.update_every_steps == 0):
-                    burst = agent.seed_burst and not st.seeding_done
-                    st.seeding_done = True
-                    do_updates(max(1, st.frame // env.action_repeat) if burst else 1)  # TD-MPC: one per seed step
-                if ts.last() or st.frame >= budget: break
-            # -- end of episode
-            if selecting:
-                heads["returns"].append(ep_return)
-                if len(heads["returns"]) == n_heads:
-                    heads["chosen"] = select_head(heads["returns"]); agent.use_head(heads["chosen"])
-                    atomic_write(out / "head_selection.json", json.dumps(
-                        {"zero_shot_returns": heads["returns"], "chosen_head": heads["chosen"],
-                         "frames": st.frame, "snapshot": snapshot_ref(snapshot, out)}, indent=2))
-            fps = (st.frame - ep_f0) / max(time.time() - ep_t0, 1e-9)
-            row = {"frame": st.frame, "episode": st.episode, "episode_return": round(ep_return, 3), "fps": round(fps, 1),
-                   "updates": st.updates, "head": agent.head}
-            if mode == "pretrain": row.update(phase=tag, task_reward=round(ep_task_reward, 3))
-            row.update({k: round(v / max(n_upd, 1), 5) for k, v in metrics_sum.items()})
-            trains.append(row); st.train_rows += 1; st.episode += 1
-            bar.set_postfix(ret=f"{ep_return:.1f}", fps=f"{fps:.0f}")
-            say(f"frame {st.frame} episode {st.episode - 1} return {ep_return:.1f} {fps:.0f} frames/s")
-            for f in [f for f in snaps_due if f <= st.frame]:
-                if not (out / f"snapshot_{f}.pt").exists():  # a snapshot once written is never rewritten
-                    save_snapshot(agent, out / f"snapshot_{f}.pt", frames=st.frame, domain=domain)
-                snaps_due.remove(f)
-            st.wall_s = time.time() - t0
-            if st.frame - last_ckpt >= cfg.train.checkpoint_every_frames or st.frame >= budget:
-                checkpoint(); last_ckpt = st.frame
-                if stop_at_frame is not None and st.frame >= stop_at_frame and st.frame < budget:
-                    bar.close(); return out
-        if mode != "pretrain" and (not st.eval_rows or int(float(evals.rows()[-1]["frame"])) < st.frame):
-            do_eval(); checkpoint()
-        mark_done(out, st.frame, time.time() - t0)
+        while st.frame < self.budget:
+            if self.evaluation_due(): self.evaluation()
+            ep = self.episode()
+            if ep["selecting"]: self.head_selection(ep["return"])
+            if self.end_episode(ep):
+                self.checkpoint()
+                if stop_at_frame is not None and stop_at_frame <= st.frame < self.budget:
+                    self.bar.close(); return self.out
+        if self.mode != "pretrain" and (not st.eval_rows or int(float(self.evals.rows()[-1]["frame"])) < st.frame):
+            self.evaluation(); self.checkpoint()
+        mark_done(self.out, st.frame, time.time() - self.t0)
     except KeyboardInterrupt as e:
-        bar.close()
+        self.bar.close()
         raise RunInterrupted(f"{'terminated' if isinstance(e, Terminated) else 'interrupted'} at frame {st.frame}; "
-                             f"{_checkpoint_note(ckpt, last_ckpt)}; rerun the same command to resume",
+                             f"{_checkpoint_note(self.ckpt, self.last_ckpt)}; rerun the same command to resume",
                              code=143 if isinstance(e, Terminated) else 130) from None
     except OSError as e:
-        bar.close()
-        raise RunError(f"cannot write {e.filename or out}: {e.strerror or e}; {_checkpoint_note(ckpt, last_ckpt)}; "
+        self.bar.close()
+        raise RunError(f"cannot write {e.filename or self.out}: {e.strerror or e}; {_checkpoint_note(self.ckpt, self.last_ckpt)}; "
                        f"free some space and rerun the same command to resume", code=1) from None
-    bar.close()
-    return out
+    self.bar.close()
+    return self.out

@@ -15,7 +15,7 @@ import torch
 from tqdm.auto import tqdm
 from .config import Config, resolve_device, set_seed
 from .envs import make_env, domain_of, TASKS
-from .agent import select_head
+from .loop_agent import select_head
 from .train import finetune_config, action_repeat, evaluate
 from .snapshot import read_snapshot, finetune_from_snapshot
 from .rundir import check_out_dir, open_run_dir, prepare_run_dir, snapshot_ref, atomic_write
@@ -31,9 +31,9 @@ def zero_shot_returns(agent, # a fine-tuning agent built from a snapshot (`finet
                      ) -> list[tuple[float, float]]:
     "(mean, std) of the extrinsic return of each head, planning with head h guided by pre-training policy h."
     envs = [make_env(task, seed=cfg.seed + 1 + i, action_repeat=action_repeat(cfg)) for i in range(episodes)]
-    if not agent.selects_head: return [evaluate(agent, envs, cfg)]  # one policy, no heads (DDPG)
+    if not agent.selection_episodes: return [evaluate(agent, envs, cfg)]  # one policy, no heads (DDPG)
     out = []
-    for h in range(len(agent.snapshot_policies)):
+    for h in range(agent.selection_episodes):
         agent.use_head(h); set_seed(cfg.seed)  # the same planner noise for every head: only the head differs
         out.append(evaluate(agent, envs, cfg))
     return out

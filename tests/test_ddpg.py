@@ -20,17 +20,15 @@ def smoke_cfg(*over):
 
 
 def collect(agent, env, buffer, steps, cfg, mode, seed_steps, device="cpu"):
-    "What `euclid_nb.train.run` does per agent step for a DDPG agent (random seed steps, skill resampling, updates)."
+    "What `euclid_nb.train.run` does per agent step for a DDPG agent (random seed steps, the skill hooks, updates)."
     ts = env.reset(); buffer.start_episode(ts.observation); agent.begin_episode()
     metrics = []
     for step in range(steps):
-        if agent.skill_dim and mode == "pretrain" and step % cfg.explore.skill_every_steps == 0:
-            agent.skill = agent.explore.sample_skill(1)[0].to(device)
+        if mode == "pretrain": agent.on_step(step)  # the loop's hook: a new skill every explore.skill_every_steps
         a = agent.act(ts.observation, random=step < seed_steps)
         assert a.shape == env.action_spec().shape and np.abs(a).max() <= 1
         ts = env.step(a)
-        kw = {"skill": agent.skill.cpu().numpy()} if agent.skill_dim else {}
-        buffer.add(a, float(ts.reward or 0.0), ts.observation, tag=0, **kw)
+        buffer.add(a, float(ts.reward or 0.0), ts.observation, tag=0, **agent.transition_extras())
         if step >= seed_steps and buffer.can_sample(cfg.ddpg.nstep): metrics.append(agent.update(buffer))
         if ts.last(): ts = env.reset(); buffer.start_episode(ts.observation)
     return [m for m in metrics if m]
