@@ -1,4 +1,4 @@
-"""`euclid train | pretrain | finetune | zero-shot | sweep | demo | bench`: the project's runs from the shell.
+"""`euclid train | pretrain | finetune | zero-shot | sweep | demo | bench | render`: the project's runs from the shell.
 
 Docs: https://euclid-nb.github.io/euclid_nb/cli.html.md"""
 
@@ -37,7 +37,7 @@ def _common(p: argparse.ArgumentParser, frames_help: str):
 
 def parser() -> argparse.ArgumentParser:
     "The `euclid` argument parser."
-    ap = argparse.ArgumentParser(prog="euclid", description="EUCLID (ICLR 2023) reproduction: train, pre-train, fine-tune, sweep, demo, bench")
+    ap = argparse.ArgumentParser(prog="euclid", description="EUCLID (ICLR 2023) reproduction: train, pre-train, fine-tune, sweep, demo, bench, render")
     sub = ap.add_subparsers(dest="command", required=True)
     t = sub.add_parser("train", help="train an agent from scratch on a task's reward")
     t.add_argument("--agent", default="tdmpc", choices=["tdmpc", "ddpg"])
@@ -83,6 +83,11 @@ def parser() -> argparse.ArgumentParser:
     b.add_argument("--json", action="store_true", help="print one JSON list, one object per profile")
     b.add_argument("--against", default=None, metavar="DIR", help="also time TD-MPC's own code found at DIR (its checkout or src/)")
     b.add_argument("--precision", default=None, choices=["auto", "fp32", "bf16"], help="updates and planner (default: each profile's)")
+    r = sub.add_parser("render", help="a GIF of a run's trained agent beside a uniform-random policy on the same task and seed")
+    r.add_argument("run_dir", help="a fine-tuning or from-scratch run folder with a checkpoint.pt")
+    r.add_argument("--out", default=None, help="the GIF (default RUN_DIR/rollout.gif)")
+    r.add_argument("--episode-frames", type=_positive_int, default=400, help="environment frames to show (default 400: 200 walker steps)")
+    r.add_argument("--seed", type=int, default=0, help="the episode's initial state, the random policy's and the planner's seed")
     return ap
 
 # %% ../nbs/14_cli.ipynb #be7625ea
@@ -129,6 +134,9 @@ def _command(args):
         from euclid_nb.demo import run_demo
         _check_overrides(args.overrides)
         run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, profile=args.profile, progress=not args.no_progress); return
+    if args.command == "render":
+        from euclid_nb.render import render_run
+        print(f"done: {render_run(args.run_dir, out=args.out, episode_frames=args.episode_frames, seed=args.seed)}"); return
     if args.command == "zero-shot":
         from euclid_nb.zero_shot import run_zero_shot
         _check_overrides(args.overrides)
