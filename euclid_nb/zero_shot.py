@@ -91,7 +91,7 @@ def plot_zero_shot(df: pd.DataFrame, # from `load_zero_shot`
                    path=None, # save the figure here (PNG)
                    title: str = ""):
     "Heat map of the mean zero-shot return per task (rows) and head (columns), coloured relative to the task's best head; top-2 outlined."
-    import matplotlib; matplotlib.use("Agg")
+    import matplotlib  # no backend forced: inline in a notebook, Agg where there is no display
     import matplotlib.pyplot as plt, seaborn as sns
     from matplotlib.patches import Rectangle
     m = df.groupby(["task", "head"])["return"].mean().unstack("head")
