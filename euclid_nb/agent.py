@@ -81,7 +81,7 @@ class Agent(LoopAgent):
         "Fine-tuning with `finetune.seed_actions=random`: uniform actions from the end of head selection to the first update."
         if self.mode == "finetune" and self.cfg.finetune.seed_actions == "random":
             return not selecting and frame < self.learning_starts
-        return frame < self.random_frames
+        return super().seeds_randomly(frame, selecting)  # the base rule: the first `random_frames`
 
     @property
     def update_horizon(self) -> int:
