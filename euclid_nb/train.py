@@ -7,7 +7,7 @@ Docs: https://euclid-nb.github.io/euclid_nb/train.html.md"""
 
 # %% ../nbs/11_train.ipynb #b9b5d38c
 from __future__ import annotations
-import json, random, sys, time
+import importlib, json, random, sys, time
 from dataclasses import dataclass, asdict
 from pathlib import Path
 import numpy as np
@@ -17,16 +17,14 @@ from tqdm.auto import tqdm
 from .config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
 from .envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from .buffer import ReplayBuffer
-from .loop_agent import LoopAgent
-from .agent import Agent
-from .ddpg import DDPGAgent
+from .loop_agent import LoopAgent, check_mode
 from .snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
 from .rundir import (RunError, RunInterrupted, Terminated, CSVLog, atomic_write, check_out_dir, open_run_dir,
                               prepare_run_dir, snapshot_ref, remove_stale_tmp, save_checkpoint, load_checkpoint, mark_done, finished)
 
 # %% auto #0
-__all__ = ['AGENTS', 'open_snapshot', 'rng_state', 'set_rng_state', 'evaluate', 'LoopState', 'finetune_config', 'action_repeat',
-           'run', 'TrainLoop']
+__all__ = ['AGENT_CLASSES', 'AGENTS', 'open_snapshot', 'rng_state', 'set_rng_state', 'evaluate', 'AgentRegistry', 'LoopState',
+           'finetune_config', 'action_repeat', 'run', 'TrainLoop']
 
 # %% ../nbs/11_train.ipynb #a2c0736f
 def rng_state() -> dict:
@@ -74,6 +72,19 @@ def evaluate(agent: LoopAgent, envs: list, # one env per evaluation episode
     agent.begin_episode()
     return float(returns.mean()), float(returns.std())
 
+# %% ../nbs/11_train.ipynb #ec432eae
+class AgentRegistry(dict):
+    "Method name -> agent class, each imported from its module (`module:Class` in `AGENT_CLASSES`) the first time it is asked for."
+    def __missing__(self, method: str):
+        if method not in AGENT_CLASSES:
+            raise ConfigError(f"method {method!r}: no agent class for it; known: {', '.join(AGENT_CLASSES)}")
+        module, name = AGENT_CLASSES[method].split(":")
+        self[method] = getattr(importlib.import_module(module), name)
+        return self[method]
+
+AGENT_CLASSES = {"tdmpc": "euclid_nb.agent:Agent", "euclid": "euclid_nb.agent:Agent", "ddpg": "euclid_nb.ddpg:DDPGAgent"}
+AGENTS = AgentRegistry()  # the loop builds `AGENTS[cfg.method](...)`: a new method adds one line to AGENT_CLASSES
+
 # %% ../nbs/11_train.ipynb #f35fea72
 @dataclass
 class LoopState:
@@ -87,7 +98,6 @@ class LoopState:
     seeding_done: bool = False
     wall_s: float = 0.0
 
-AGENTS = {"tdmpc": Agent, "euclid": Agent, "ddpg": DDPGAgent}
 open_snapshot = read_snapshot  # the older name (`euclid_nb.cli` uses it): read and validate a snapshot of any kind
 
 def finetune_config(snap: dict, # from `euclid_nb.snapshot.read_snapshot`
@@ -143,7 +153,7 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
         stop_at_frame: int | None = None, # stop (as if killed) after the first checkpoint at or past this frame (tests)
        ) -> Path:
     "Train as `mode` says, writing logs and checkpoints into `out`; resumes if `out` has a checkpoint."
-    if mode not in ("scratch", "pretrain", "finetune"): raise ValueError(f"mode must be scratch, pretrain or finetune, got {mode!r}")
+    check_mode(mode)
     out = check_out_dir(out)
     # -- everything that can refuse the run comes first: a refused run leaves no file behind
     if cfg.train.threads: torch.set_num_threads(cfg.train.threads)
@@ -206,10 +216,11 @@ class TrainLoop:
                  progress: bool = True, # a bar on a terminal, one line per episode in a log
                 ):
         self.cfg, self.out, self.mode, self.agent, self.buffer, self.env, self.eval_envs = cfg, out, mode, agent, buffer, env, eval_envs
+        self.reward_free = mode == "pretrain"  # no task reward: snapshots instead of evaluations, phases in the log
         self.evals, self.trains, self.st, self.heads, self.snapshot = evals, trains, st, heads, snapshot
         self.domain, self.steps_per_ep, self.budget = domain_of(task), _steps_per_episode(env, cfg), _budget(cfg, mode)
         self.ckpt = out / "checkpoint.pt"
-        due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= self.budget} | {self.budget}) if mode == "pretrain" else []
+        due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= self.budget} | {self.budget}) if self.reward_free else []
         self.snaps_due = [f for f in due if f > st.frame]  # those passed were written before the checkpoint
         name = f"{cfg.method} {mode} {task} s{cfg.seed}"
         on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per episode
@@ -235,7 +246,7 @@ class TrainLoop:
 @patch
 def evaluation_due(self: TrainLoop) -> bool:
     "An evaluation is due before the next episode (not in pre-training, not while the head is being selected)."
-    return self.mode != "pretrain" and self.st.frame >= self.st.next_eval and not self.selecting
+    return not self.reward_free and self.st.frame >= self.st.next_eval and not self.selecting
 
 @patch
 def evaluation(self: TrainLoop):
@@ -310,7 +321,7 @@ def end_episode(self: TrainLoop, ep: dict, # from `TrainLoop.episode`
     fps = (st.frame - ep["frame0"]) / max(time.time() - ep["t0"], 1e-9)
     row = {"frame": st.frame, "episode": st.episode, "episode_return": round(ep["return"], 3), "fps": round(fps, 1),
            "updates": st.updates, "head": self.agent.head}
-    if self.mode == "pretrain": row.update(phase=ep["phase"], task_reward=round(ep["task_reward"], 3))
+    if self.reward_free: row.update(phase=ep["phase"], task_reward=round(ep["task_reward"], 3))
     row.update({k: round(v / max(self.n_upd, 1), 5) for k, v in self.metrics.items()})
     self.trains.append(row); st.train_rows += 1; st.episode += 1
     self.bar.set_postfix(ret=f"{ep['return']:.1f}", fps=f"{fps:.0f}")
@@ -336,7 +347,7 @@ def run(self: TrainLoop, stop_at_frame: int | None = None, # stop (as if killed)
                 self.checkpoint()
                 if stop_at_frame is not None and stop_at_frame <= st.frame < self.budget:
                     self.bar.close(); return self.out
-        if self.mode != "pretrain" and (not st.eval_rows or int(float(self.evals.rows()[-1]["frame"])) < st.frame):
+        if not self.reward_free and (not st.eval_rows or int(float(self.evals.rows()[-1]["frame"])) < st.frame):
             self.evaluation(); self.checkpoint()
         mark_done(self.out, st.frame, time.time() - self.t0)
     except KeyboardInterrupt as e:
