@@ -65,11 +65,13 @@ def parser() -> argparse.ArgumentParser:
     z.add_argument("--no-progress", action="store_true")
     w = sub.add_parser("sweep", help="run an experiment manifest's runs (experiments/*.toml): skips finished ones, resumes or retries the rest")
     w.add_argument("manifest", help="a TOML manifest, e.g. experiments/smoke.toml")
-    w.add_argument("--backend", default="local", choices=["local", "ray"], help="local: a process pool on this machine (ray: not yet)")
+    w.add_argument("--backend", default="local", choices=["local", "ray"], help="local: a process pool on this machine; ray: a Ray cluster (pip install 'euclid_nb[ray]')")
+    w.add_argument("--address", default=None, help="--backend ray: the Ray cluster to join, e.g. auto or ray://HEAD:10001 (default: a local Ray started for the sweep)")
     w.add_argument("--root", default="runs", help="run folders go to ROOT/<experiment id>/<run name> (default runs)")
     w.add_argument("--workers", type=_positive_int, default=None, help="runs at a time, each with cores // workers threads (default: one per core)")
     w.add_argument("--retries", type=int, default=2, help="restarts of a failed or killed run, each resuming from its checkpoint (default 2)")
     w.add_argument("--dry-run", action="store_true", help="print the commands in order; run nothing")
+    w.add_argument("--adopt", action="store_true", help="stamp the manifest's id into its existing runs made before manifests (config.json without one), where they match it; run nothing")
     d = sub.add_parser("demo", help="the README's main job: a small EUCLID vs TD-MPC comparison on walker (CPU, ~20 min)")
     d.add_argument("--out", default="runs/demo", help="where the demo's runs and figure go (default runs/demo)")
     d.add_argument("--seeds", type=_positive_int, default=1, help="seeds 0..N-1 (default 1)")
@@ -127,9 +129,11 @@ def _command(args):
         run_bench(args.what, profiles=args.profiles.split(","), seconds=args.seconds, as_json=args.json,
                   against=args.against, precision=args.precision); return
     if args.command == "sweep":
-        from euclid_nb.sweep import sweep
+        from euclid_nb.sweep import sweep, adopt
+        if args.adopt: adopt(args.manifest, root=args.root); return
         if args.retries < 0: raise ConfigError(f"--retries {args.retries}: must be >= 0")
-        sweep(args.manifest, backend=args.backend, root=args.root, workers=args.workers, retries=args.retries, dry_run=args.dry_run); return
+        sweep(args.manifest, backend=args.backend, root=args.root, workers=args.workers, retries=args.retries, dry_run=args.dry_run,
+              address=args.address); return
     if args.command == "demo":
         from euclid_nb.demo import run_demo
         _check_overrides(args.overrides)

@@ -13,8 +13,8 @@ import numpy as np
 import pandas as pd
 
 # %% auto #0
-__all__ = ['run_label', 'superseded', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'compare', 'plot_curves',
-           'final_returns', 'plot_final', 'figure_path']
+__all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'compare',
+           'plot_curves', 'final_returns', 'plot_final', 'figure_path']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -42,22 +42,70 @@ def _method_label(cfg: dict) -> str:
     fresh = [k[len("reuse_"):] for k, v in (cfg.get("finetune") or {}).items() if k.startswith("reuse_") and v is False]
     return f"{name} ({cfg['explore']['method']}" + (f"; fresh {', '.join(fresh)})" if fresh else ")")
 
-def load_runs(root="results") -> pd.DataFrame:
-    "One row per evaluation of every run under `root`, with the run's identity and budget."
+# %% ../nbs/12_results.ipynb #2df1de14
+_COLUMNS = ["method", "label", "mode", "task", "profile", "seed", "explore", "train_frames", "pretrain_frames"]
+
+def _row(cfg_file: Path) -> dict | None:
+    "A run folder's identity from its config.json (None when it is not a readable run config)."
+    try: cfg = json.loads(cfg_file.read_text())
+    except (OSError, ValueError): return None
+    if not isinstance(cfg, dict) or "method" not in cfg: return None
+    snap, mode = cfg.get("snapshot"), cfg.get("mode", "")
+    pt = _snapshot_frames(snap) if snap else (cfg.get("pretrain") or {}).get("pretrain_frames", 0) if mode == "pretrain" else 0
+    return {"run": str(cfg_file.parent), "experiment": cfg.get("experiment", ""), "method": cfg["method"], "label": run_label(cfg),
+            "mode": mode, "task": cfg.get("task", ""), "profile": cfg.get("profile", ""), "seed": cfg.get("seed"),
+            "explore": (cfg.get("explore") or {}).get("method", ""), "train_frames": (cfg.get("train") or {}).get("train_frames"),
+            "pretrain_frames": pt, "config": cfg}
+
+def _matches(value, want) -> bool:
+    return value in want if isinstance(want, (list, tuple, set, frozenset, range)) else value == want
+
+def _config_value(cfg: dict, key: str):
+    for k in key.split("."):
+        if not isinstance(cfg, dict) or k not in cfg: return _NOT_RECORDED
+        cfg = cfg[k]
+    return cfg
+
+_NOT_RECORDED = object()  # a config key the run's code did not write: matches nothing
+
+def find_runs(root="results", # a folder of run folders (searched recursively)
+              experiment=None, # an experiment id, or a list of them: only their runs (default: every run)
+              **where, # column=value or "section.key"=value: only runs with these values (a list: any of them)
+             ) -> pd.DataFrame:
+    "One row per run folder under `root` (its `config.json`): experiment, identity, budget, label and the config itself."
+    rows = [r for f in sorted(Path(root).rglob("config.json")) if (r := _row(f))]
+    df = pd.DataFrame(rows, columns=["run", "experiment", *_COLUMNS, "config"])
+    bad = [k for k in where if "." not in k and k not in _COLUMNS]
+    if bad: raise ValueError(f"find_runs: unknown column(s) {bad}; select by {', '.join(_COLUMNS)} or a dotted config key such as 'train.precision'")
+    if experiment is not None:
+        ids = [experiment] if isinstance(experiment, str) else list(experiment)
+        have = sorted(set(df.experiment) - {""})
+        for e in ids:
+            if not (df.experiment == e).any():
+                raise ValueError(f"no runs of experiment {e!r} under {root} (experiments there: {', '.join(have) or 'none'}; "
+                                 f"runs made before manifests get their id with `euclid sweep MANIFEST --root {root} --adopt`)")
+        df = df[df.experiment.isin(ids)]
+    n = len(df)
+    for k, want in where.items():
+        col = df[k] if "." not in k else df.config.map(lambda c: _config_value(c, k))
+        df = df[pd.Series([_matches(v, want) for v in col], index=df.index, dtype=bool)]
+    if experiment is not None and n and df.empty:
+        raise ValueError(f"experiment {experiment!r} has {n} runs under {root}, none with "
+                         + ", ".join(f"{k}={v!r}" for k, v in where.items()))
+    return df.reset_index(drop=True)
+
+def load_runs(root="results", # a folder of run folders (searched recursively)
+              experiment=None, # an experiment id, or a list of them (default: every run); see `find_runs`
+              **where, # column=value or "section.key"=value, as `find_runs`
+             ) -> pd.DataFrame:
+    "One row per evaluation of every run under `root` (those of `experiment` with the `where` values), with the run's identity and budget."
     rows = []
-    for cfg_file in sorted(Path(root).rglob("config.json")):
-        ev = cfg_file.parent / "eval.csv"
+    for r in find_runs(root, experiment, **where).itertuples(index=False):
+        ev = Path(r.run) / "eval.csv"
         if not ev.exists() or ev.stat().st_size == 0: continue
-        cfg = json.loads(cfg_file.read_text())
         df = pd.read_csv(ev)
         if df.empty: continue
-        df["run"] = str(cfg_file.parent)
-        df["method"], df["label"], df["mode"] = cfg["method"], run_label(cfg), cfg.get("mode", "")
-        df["task"], df["profile"], df["seed"] = cfg["task"], cfg["profile"], cfg["seed"]
-        df["explore"] = cfg["explore"]["method"]
-        df["train_frames"] = cfg["train"]["train_frames"]
-        snap = cfg.get("snapshot")
-        df["pretrain_frames"] = _snapshot_frames(snap) if snap else 0
+        for k in ["run", *_COLUMNS, "experiment"]: df[k] = getattr(r, k)
         rows.append(df)
     return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
 

@@ -19,19 +19,22 @@ try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
 # %% auto #0
-__all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'threads_per_run', 'command', 'sweep']
+__all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'threads_per_run', 'command', 'sweep',
+           'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
-COMMON_KEYS = {"command", "name", "profile", "seeds", "frames", "set"}
+COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set"}
 RUN_KEYS = {"train": {"agent", "variant", "task"}, "pretrain": {"agent", "explore", "domain"},
-            "finetune": {"from", "snapshot", "task", "agent", "explore"}}  # besides COMMON_KEYS; a fine-tuning's agent
-                                                                            # and explore are its pre-training's (fields for `from`)
-TOP_KEYS = {"id", "description", "profile", "seeds", "set", "runs"}
+            "finetune": {"from", "snapshot", "task", "agent", "explore"},  # besides COMMON_KEYS; a fine-tuning's agent and
+            "zero-shot": {"from", "snapshot", "tasks", "episodes", "agent", "explore"}}  # explore are its pre-training's
+                                                                                          # (fields for `from`)
+TOP_KEYS = {"id", "description", "profile", "seeds", "set", "dir", "runs"}
 _DEFAULTS = {"train": {"agent": "tdmpc", "variant": ""}, "pretrain": {"agent": "euclid", "explore": "disagreement"},
-             "finetune": {"snapshot": 0}}
-_REQUIRED = {"train": ("task",), "pretrain": ("domain",), "finetune": ("task", "from")}
+             "finetune": {"snapshot": 0}, "zero-shot": {"snapshot": 0, "episodes": 5}}
+_REQUIRED = {"train": ("task",), "pretrain": ("domain",), "finetune": ("task", "from"), "zero-shot": ("from",)}
 _GRID = ("agent", "variant", "explore", "domain", "task", "frames", "seeds")  # a list here is a grid dimension
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.=+-]*")
+_MODE = {"train": "scratch", "pretrain": "pretrain", "finetune": "finetune", "zero-shot": "zero_shot"}  # config.json's mode
 
 @dataclass
 class Run:
@@ -39,7 +42,8 @@ class Run:
     name: str
     argv: list
     out: Path
-    after: str | None = None  # the pre-training run it fine-tunes
+    after: str | None = None  # the pre-training run it fine-tunes (or measures zero-shot)
+    spec: dict | None = None  # its values in the manifest (command, agent, explore, task, seed, frames, set ...)
 
 @dataclass
 class Manifest:
@@ -70,14 +74,19 @@ def _points(spec, top, where) -> list[dict]:
     cmd = spec.get("command")
     if cmd not in RUN_KEYS: raise ConfigError(f"{where}: command must be one of {', '.join(RUN_KEYS)}, got {cmd!r}")
     where = f"{where} ({cmd})"
-    bad = sorted(set(spec) - COMMON_KEYS - RUN_KEYS[cmd])
+    bad = sorted(set(spec) - COMMON_KEYS - RUN_KEYS[cmd] - ({"frames"} if cmd == "zero-shot" else set()))
     if bad: raise ConfigError(f"{where}: unknown key(s) {bad}; valid: {sorted(COMMON_KEYS | RUN_KEYS[cmd])}")
+    if cmd == "zero-shot" and "frames" in spec: raise ConfigError(f"{where}: frames: a zero-shot run has no budget (it takes episodes)")
     missing = [k for k in _REQUIRED[cmd] if k not in spec]
     if missing: raise ConfigError(f"{where}: missing {', '.join(missing)}")
-    spec = {**_DEFAULTS[cmd], "profile": top.get("profile", "cpu"), "seeds": top.get("seeds", [0]), **spec}
-    for k in ("name", "from", "profile"):
+    spec = {**_DEFAULTS[cmd], "profile": top.get("profile", "cpu"), "seeds": top.get("seeds", [0]),
+            **({"dir": top["dir"]} if "dir" in top else {}), **spec}
+    for k in ("name", "dir", "from", "profile"):
         if k in spec and not isinstance(spec[k], str): raise ConfigError(f"{where}: {k} must be a string, got {spec[k]!r}")
-    if not isinstance(spec["snapshot"] if cmd == "finetune" else 0, int): raise ConfigError(f"{where}: snapshot must be a frame (int)")
+    for k in ("snapshot", "episodes"):
+        if k in spec and (not isinstance(spec[k], int) or isinstance(spec[k], bool)):
+            raise ConfigError(f"{where}: {k} must be {'a frame' if k == 'snapshot' else 'a number of episodes'} (int), got {spec[k]!r}")
+    if "tasks" in spec: spec["tasks"] = _values(spec, "tasks", where, str)  # zero-shot: the tasks of one run, not a grid
     dims = {k: _values(spec, k, where, int if k in ("frames", "seeds") else str) for k in _GRID if k in spec}
     sets = _sets(top.get("set", []), "the top-level set") + _sets(spec.get("set", []), where)
     out = []
@@ -89,13 +98,17 @@ def _fill(tmpl, v, where, what):
     try: s = tmpl.format(**v)
     except (KeyError, IndexError, ValueError) as e:
         raise ConfigError(f"{where}: {what} {tmpl!r}: cannot fill {e}; fields: {', '.join(sorted(v))}") from None
-    if not _NAME.fullmatch(s): raise ConfigError(f"{where}: {what} {s!r} is not a folder name (letters, digits, _.=+-)")
+    if what == "dir":  # a folder below the root: names joined by /
+        if not all(_NAME.fullmatch(p) for p in s.split("/")):
+            raise ConfigError(f"{where}: dir {s!r} is not a folder below the root (names of letters, digits, _.=+- joined by /)")
+    elif not _NAME.fullmatch(s): raise ConfigError(f"{where}: {what} {s!r} is not a folder name (letters, digits, _.=+-)")
     return s
 
 # %% ../nbs/17_sweep.ipynb #526c377b
 def _name(v) -> str:
     if v["command"] == "train": parts = [v["agent"], v["variant"], v["task"]]
     elif v["command"] == "pretrain": parts = ["pretrain", "" if v["agent"] == "euclid" else v["agent"], v["domain"], v["explore"]]
+    elif v["command"] == "zero-shot": parts = ["zero_shot", v["domain"]]
     else: parts = ["finetune", v["task"]]
     return "_".join(p for p in parts if p) + f"_s{v['seed']}"
 
@@ -103,7 +116,9 @@ def _argv(v, exp: str, snapshot: str | None = None) -> list:
     "The `euclid` arguments of a run's values `v`."
     flags = {"train": [("--agent", v.get("agent")), ("--variant", v.get("variant")), ("--task", v.get("task"))],
              "pretrain": [("--agent", v.get("agent")), ("--explore", v.get("explore")), ("--domain", v.get("domain"))],
-             "finetune": [("--snapshot", snapshot), ("--task", v.get("task"))]}[v["command"]]
+             "finetune": [("--snapshot", snapshot), ("--task", v.get("task"))],
+             "zero-shot": [("--snapshot", snapshot), ("--tasks", ",".join(v.get("tasks") or [])), ("--episodes", v.get("episodes"))],
+            }[v["command"]]
     flags += [("--profile", v["profile"]), ("--seed", v["seed"]), ("--frames", v.get("frames"))]
     return [v["command"], *(x for f, a in flags if a not in (None, "") for x in (f, str(a))),
             *(x for a in [*v["set"], f"experiment={exp}"] for x in ("--set", a))]
@@ -111,8 +126,14 @@ def _argv(v, exp: str, snapshot: str | None = None) -> list:
 def _check(v, where):
     "The run's config as the CLI builds it (a fine-tuning run's without its snapshot); its pre-training's snapshot frames."
     from euclid_nb.cli import build_config, _check_overrides
-    from euclid_nb.envs import domain_of
+    from euclid_nb.envs import domain_of, TASKS
     try:
+        if v["command"] == "zero-shot":
+            _check_overrides(v["set"]); make_config(v["profile"], *v["set"])
+            bad = [t for t in v.get("tasks") or [] if t not in TASKS]
+            if bad: raise ValueError(f"unknown task(s) {bad}; valid tasks: {', '.join(TASKS)}")
+            if v["episodes"] < 1: raise ValueError(f"episodes must be >= 1, got {v['episodes']}")
+            return None
         if v["command"] == "finetune":
             _check_overrides(v["set"]); v["domain"] = domain_of(v["task"]); make_config(v["profile"], *v["set"]); return None
         args = SimpleNamespace(**{"task": None, "explore": None, "domain": None, "frames": None, **v,
@@ -124,7 +145,7 @@ def _check(v, where):
 
 # %% ../nbs/17_sweep.ipynb #385572d9
 def load_manifest(path, # a TOML manifest, e.g. experiments/smoke.toml
-                  root="runs", # run folders go to root/<id>/<name>
+                  root="runs", # run folders go to root/<id>/<name> (or root/<dir>)
                  ) -> Manifest:
     "Read and check a manifest; `ConfigError` (one line) for anything wrong in it."
     path = Path(path)
@@ -138,36 +159,48 @@ def load_manifest(path, # a TOML manifest, e.g. experiments/smoke.toml
     exp = _fill(top["id"], {}, path, "id")
     groups = top.get("runs")
     if not isinstance(groups, list) or not groups: raise ConfigError(f"{path}: no [[runs]] tables")
-    base = Path(root) / exp
-    runs, pre, made = {}, {}, {}
+    runs, pre, made, dirs = {}, {}, {}, {}
+    def place(v, where):
+        "The run's name and folder: `name` (default: a `dir` without {name} names its last folder, else the default name)."
+        d = v.get("dir")
+        name = _fill(v["name"] if "name" in v else d.rsplit("/", 1)[-1] if d and "{name}" not in d else _name(v), v, where, "name")
+        out = Path(root) / (_fill(d, {**v, "name": name}, where, "dir") if d else f"{exp}/{name}")
+        if dirs.get(out, name) != name: raise ConfigError(f"{where}: runs {dirs[out]!r} and {name!r} have one folder {out}; give them dir templates that tell them apart")
+        dirs[out] = name; return name, out
     def add(name, run, i):
         if name in made: raise ConfigError(f"{path}: run {name!r} is made by [[runs]] #{made[name]} and #{i}; "
                                            f"give them name templates that tell the runs apart")
         made[name] = i; runs[name] = run
-    for ft in (False, True):  # pre-training and scratch runs first: fine-tuning runs refer to them
+    for ft in (False, True):  # pre-training and scratch runs first: fine-tuning and zero-shot runs refer to them
         for i, spec in enumerate(groups, 1):
             where = f"{path}: [[runs]] #{i}"
-            if (isinstance(spec, dict) and spec.get("command") == "finetune") != ft: continue
+            if (isinstance(spec, dict) and spec.get("command") in ("finetune", "zero-shot")) != ft: continue
             for v in _points(spec, top, where):
                 if not ft:
-                    name = _fill(v.get("name", _name(v)), v, where, "name"); frames = _check(v, f"{path}: run {name!r}")
-                    add(name, Run(name, _argv(v, exp), base / name), i); pre[name] = (v, frames); continue
+                    name, out = place(v, where); frames = _check(v, f"{path}: run {name!r}")
+                    add(name, Run(name, _argv(v, exp), out, spec=v), i); pre[name] = (v, frames, out); continue
                 _check(v, f"{where}")
                 parent = _fill(v["from"], v, where, "from")
                 if parent not in pre:
                     raise ConfigError(f"{where}: from = {parent!r} is not a pre-training run of this manifest "
                                       f"(they are: {', '.join(n for n in pre if pre[n][0]['command'] == 'pretrain') or 'none'})")
-                pv, frames = pre[parent]
+                pv, frames, pout = pre[parent]
                 if pv["command"] != "pretrain": raise ConfigError(f"{where}: from = {parent!r} is a {pv['command']} run, not a pre-training")
-                if pv["domain"] != v["domain"]:
+                if v["command"] == "zero-shot":
+                    from euclid_nb.envs import domain_of
+                    off = [t for t in v.get("tasks") or [] if domain_of(t) != pv["domain"]]
+                    if off: raise ConfigError(f"{where}: {', '.join(off)} not a task of {parent}'s domain {pv['domain']}")
+                    v = {**v, "domain": pv["domain"]}
+                elif pv["domain"] != v["domain"]:
                     raise ConfigError(f"{where}: {v['task']} is not a task of {parent}'s domain {pv['domain']}")
                 for k in ("agent", "explore"):
                     if v.get(k, pv[k]) != pv[k]: raise ConfigError(f"{where}: {k} = {v[k]!r}, but {parent} has {k} = {pv[k]!r}")
                 v = {**v, "agent": pv["agent"], "explore": pv["explore"]}
                 snap = v["snapshot"] or frames[-1]
                 if snap not in frames: raise ConfigError(f"{where}: {parent} writes the snapshots {frames}, not {snap}")
-                name = _fill(v.get("name", _name(v)), v, where, "name")
-                add(name, Run(name, _argv(v, exp, str(base / parent / f"snapshot_{snap}.pt")), base / name, parent), i)
+                v["snapshot"] = snap
+                name, out = place(v, where)
+                add(name, Run(name, _argv(v, exp, str(pout / f"snapshot_{snap}.pt")), out, parent, v), i)
     order = []  # the manifest's order, each pre-training placed before its first fine-tuning
     for n in sorted(made, key=made.get):  # stable: a group's runs in grid order
         for r in ([runs[runs[n].after]] if runs[n].after else []) + [runs[n]]:
@@ -186,9 +219,17 @@ def _threads(run: Run, default: int) -> int:
     try: return int(json.loads((run.out / "config.json").read_text())["train"]["threads"])
     except (OSError, ValueError, KeyError, TypeError): return default
 
+def _done(run: Run) -> bool:
+    "`run`'s folder holds a finished run: `done.json`, or for a zero-shot run a `zero_shot.json` with all its tasks."
+    if run.argv[0] != "zero-shot": return bool(finished(run.out))
+    try:
+        cfg, res = (json.loads((run.out / f).read_text()) for f in ("config.json", "zero_shot.json"))
+        return set(cfg["tasks"]) <= set(res["tasks"])
+    except (OSError, ValueError, KeyError, TypeError): return False
+
 def _finished(run: Run, exp: str) -> bool:
     "`run` is finished, and by this experiment (another run in its folder is left to the CLI, which refuses it)."
-    try: return bool(finished(run.out)) and json.loads((run.out / "config.json").read_text()).get("experiment") == exp
+    try: return _done(run) and json.loads((run.out / "config.json").read_text()).get("experiment") == exp
     except (OSError, ValueError, AttributeError): return False
 
 def command(run: Run, threads: int) -> list:
@@ -198,6 +239,7 @@ def command(run: Run, threads: int) -> list:
 # %% ../nbs/17_sweep.ipynb #8dd90c3f
 def _die_with_parent():
     "In a run's process: SIGTERM when the sweep dies, even by SIGKILL (Linux's PR_SET_PDEATHSIG; elsewhere nothing)."
+    signal.signal(signal.SIGINT, signal.SIG_DFL)  # and Ctrl-C's default, also where the parent ignores SIGINT (a Ray worker)
     try: import ctypes; ctypes.CDLL(None).prctl(1, signal.SIGTERM)
     except (OSError, AttributeError): pass
 
@@ -208,11 +250,19 @@ def _why(rc: int) -> str:
     return {0: "exit 0 without done.json", 2: "exit 2 (bad input)", 130: "exit 130 (interrupted)",
             143: "exit 143 (terminated)"}.get(rc, f"exit {rc}")
 
+def _popen(argv: list, threads: int, log) -> subprocess.Popen:
+    "One attempt of a run: `euclid argv` in its own session with `threads` threads, its output appended to the file `log`."
+    return subprocess.Popen([sys.executable, "-m", "euclid_nb.cli", *argv], stdout=log, stderr=subprocess.STDOUT,
+                            stdin=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": str(max(threads, 1))},
+                            start_new_session=True, preexec_fn=_die_with_parent)
+
 class _Pool:
     "The local backend's state: what runs, what waits, and how each run ended."
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int):
         self.m, self.workers, self.retries, self.threads = m, workers, retries, threads
         self.status, self.why, self.tries, self.procs = {}, {}, Counter(), {}
+
+    spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
     def say(self, msg): print(f"sweep {self.m.id}: {msg}", flush=True)
 
@@ -221,9 +271,7 @@ class _Pool:
         r.out.parent.mkdir(parents=True, exist_ok=True)
         log = open(f"{r.out}.log", "a"); argv = command(r, t)
         log.write(f"== sweep {self.m.id}, attempt {self.tries[r.name]}, {time.strftime('%Y-%m-%d %H:%M:%S')}: euclid {shlex.join(argv)}\n"); log.flush()
-        p = subprocess.Popen([sys.executable, "-m", "euclid_nb.cli", *argv], stdout=log, stderr=subprocess.STDOUT,
-                             stdin=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": str(max(t, 1))},
-                             start_new_session=True, preexec_fn=_die_with_parent)
+        p = self.spawn(argv, t, log)
         self.procs[r.name] = (p, log, time.time(), r)
         self.say(f"start  {r.name} (attempt {self.tries[r.name]}, {t} thread{'s' * (t != 1)}; log {r.out}.log)")
 
@@ -233,7 +281,7 @@ class _Pool:
             rc = p.poll()
             if rc is None: continue
             log.close(); del self.procs[name]
-            if rc == 0 and finished(r.out): self.status[name] = "done"; self.say(f"done   {name} in {time.time() - t0:.0f}s"); continue
+            if rc == 0 and _done(r): self.status[name] = "done"; self.say(f"done   {name} in {time.time() - t0:.0f}s"); continue
             self.why[name] = _why(rc)
             if rc != 2 and self.tries[name] <= self.retries:
                 self.say(f"failed {name}: {self.why[name]}; retrying (resumes from its checkpoint)"); queue.insert(0, r)
@@ -268,15 +316,18 @@ class _Pool:
 
 # %% ../nbs/17_sweep.ipynb #f60925fc
 def sweep(manifest, # path of a TOML manifest
-          backend: str = "local", # local (a process pool); ray: not yet
+          backend: str = "local", # local (a process pool) or ray (a Ray cluster, `euclid_nb.sweep_ray`)
           root="runs", # run folders go to root/<id>/<name>
-          workers: int | None = None, # runs at a time (default: one per core)
+          workers: int | None = None, # runs at a time (default: one per core; ray: one per CPU of the cluster)
           retries: int = 2, # restarts of a failed or killed run, each resuming from its checkpoint
           dry_run: bool = False, # print the commands in order instead of running them
+          address: str | None = None, # ray: the cluster to join (default: a local Ray started for the sweep)
          ) -> dict:
     "Run a manifest's runs; a dict run name -> done | skipped | failed | blocked."
-    m = load_manifest(manifest, root)
     if backend not in ("local", "ray"): raise ConfigError(f"--backend {backend!r}: local or ray")
+    if address and backend != "ray": raise ConfigError(f"--address {address}: only with --backend ray")
+    m = load_manifest(manifest, Path(root).absolute() if backend == "ray" else root)  # a Ray task's cwd is not ours
+    asked = workers
     workers = workers or threads_per_run(1)
     t = threads_per_run(workers)
     if dry_run:
@@ -284,11 +335,14 @@ def sweep(manifest, # path of a TOML manifest
             print(("# finished: " if _finished(r, m.id) else "") + f"OMP_NUM_THREADS={_threads(r, t)} euclid {shlex.join(command(r, _threads(r, t)))}")
         return {}
     if backend == "ray":
-        try: import ray  # noqa: F401
-        except ImportError: raise RunError("--backend ray: Ray is not installed (and not supported yet); use --backend local") from None
-        raise RunError("--backend ray is not supported yet; use --backend local")
-    pool = _Pool(m, workers, retries, t)
-    pool.say(f"{len(m.runs)} runs, {workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
+        from euclid_nb.sweep_ray import ray_pool
+        with ray_pool(m, asked, retries, address) as pool: return _run_all(pool, root)
+    return _run_all(_Pool(m, workers, retries, t), root)
+
+def _run_all(pool: _Pool, root) -> dict:
+    "Skip `pool`'s finished runs, run the others, end with the summary; `RunError` (exit 1) if one did not finish."
+    m, t = pool.m, pool.threads
+    pool.say(f"{len(m.runs)} runs, {pool.workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
     for r in m.runs:
         if _finished(r, m.id): pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
     pool.run([r for r in m.runs if r.name not in pool.status])
@@ -298,3 +352,97 @@ def sweep(manifest, # path of a TOML manifest
     for r in bad: pool.say(f"  {pool.status[r.name]} {r.name}: {pool.why[r.name]} (log {r.out}.log)")
     if bad: raise RunError(f"sweep {m.id}: {len(bad)} of {len(m.runs)} runs did not finish; rerun the same sweep to resume them", code=1)
     return pool.status
+
+# %% ../nbs/17_sweep.ipynb #7306c262
+def _get(d: dict, key: str, absent=None):
+    "`d`'s value at a dotted key (`train.train_frames`), or `absent`."
+    for k in key.split("."):
+        if not isinstance(d, dict) or k not in d: return absent
+        d = d[k]
+    return d
+
+def _expected(run: Run) -> dict:
+    "The values a folder of `run` must hold, by dotted config key: what the manifest declares, as the CLI would write it."
+    from euclid_nb.cli import build_config
+    from euclid_nb.config import METHOD_DEFAULTS
+    from euclid_nb.envs import TASKS, domain_of
+    v = run.spec; cmd = v["command"]
+    keys = ["method", "seed", "profile"] + [k.split("=", 1)[0].strip() for k in v["set"]]
+    if cmd in ("train", "pretrain"):
+        args = SimpleNamespace(**{"task": None, "explore": None, "domain": None, "frames": None, **v,
+                                  "variant": v.get("variant") or None, "overrides": v["set"]})
+        cfg = build_config(args)[0]
+        keys += ["task", "train.train_frames"] if cmd == "train" else ["domain", "explore.method", "pretrain.pretrain_frames"]
+        if cmd == "train":  # what the variant (or its absence) sets
+            keys += [*METHOD_DEFAULTS.get(v["agent"], {}), *METHOD_DEFAULTS.get(f"{v['agent']}/{v['variant']}", {})]
+    else:  # the architecture is the snapshot's: the identity, the budget and the overrides are the manifest's
+        tasks = v.get("tasks") or [t for t in TASKS if domain_of(t) == v["domain"]]
+        frames = [f"train.train_frames={v['frames']}"] if v.get("frames") else []
+        cfg = make_config(v["profile"], *v["set"], *frames, method=v["agent"], task=v.get("task") or tasks[0], seed=v["seed"])
+        keys += ["task"] + (["train.train_frames"] if cmd == "finetune" else [])
+    d = json.loads(json.dumps(cfg.to_dict()))
+    exp = {k: _get(d, k) for k in dict.fromkeys(keys)}
+    exp["mode"] = _MODE[cmd]
+    if cmd in ("finetune", "zero-shot"):
+        exp["explore.method"] = v["explore"]; exp["snapshot"] = run.argv[run.argv.index("--snapshot") + 1]
+    if cmd == "zero-shot": exp["tasks"], exp["episodes"] = tasks, v["episodes"]
+    return exp
+
+def _same_file(ref: str, want: str, out: Path, root: Path) -> bool:
+    "The snapshot `ref` recorded by the run in `out` (relative to it, or absolute) is `want`, a path below `root`."
+    p = Path(ref)
+    if (p if p.is_absolute() else out / p).resolve() == Path(want).resolve(): return True
+    rel = Path(want).resolve().relative_to(root.resolve()).as_posix() if Path(want).resolve().is_relative_to(root.resolve()) else None
+    return p.is_absolute() and rel is not None and p.as_posix().endswith("/" + rel)  # a checkout elsewhere: the same path below root
+
+def _compare(old: dict, run: Run, root: Path) -> tuple[list, list]:
+    "(differences as 'key: folder X, manifest Y', keys the folder does not record) of a folder's config against `run`."
+    diffs, unrecorded = [], []
+    for k, want in _expected(run).items():
+        have = _get(old, k, absent=_ABSENT)
+        if have is _ABSENT: unrecorded.append(k); continue
+        same = _same_file(have, want, run.out, root) if k == "snapshot" else have == want
+        if not same: diffs.append(f"{k}: folder {have!r}, manifest {want!r}")
+    return diffs, unrecorded
+
+_ABSENT = object()
+
+def _stamp(f: Path, old: dict, exp: str):
+    "Rewrite config.json `f` with `experiment` where a new run's config has it (after the keys before it in `Config`)."
+    from dataclasses import fields
+    from euclid_nb.config import Config
+    from euclid_nb.rundir import atomic_write
+    names = [x.name for x in fields(Config)]; before = set(names[:names.index("experiment")])
+    at = max((i + 1 for i, k in enumerate(old) if k in before), default=0)
+    items = list(old.items()); new = dict(items[:at] + [("experiment", exp)] + items[at:])
+    atomic_write(f, json.dumps(new, indent=2))
+
+def adopt(manifest, # path of a TOML manifest
+          root="runs", # where its runs' folders are (root/<id>/<name>, or root/<dir>)
+         ) -> dict:
+    "Write the manifest's id into the config.json of its existing runs that have none, where they agree with the manifest."
+    from euclid_nb.rundir import RunLock
+    m = load_manifest(manifest, root); root = Path(root); status = {}
+    def say(r, st, msg=""):
+        status[r.name] = st
+        print(f"adopt {m.id}: {st:8} {r.out.relative_to(root) if r.out.is_relative_to(root) else r.out}{msg}", flush=True)
+    for r in m.runs:
+        f = r.out / "config.json"
+        if not f.exists(): say(r, "missing"); continue
+        try: old = json.loads(f.read_text())
+        except (OSError, ValueError) as e: say(r, "mismatch", f": config.json is not readable JSON ({e})"); continue
+        if not isinstance(old, dict): say(r, "mismatch", ": config.json is not a JSON object"); continue
+        have = old.get("experiment", "")
+        if have == m.id: say(r, "already"); continue
+        if have: say(r, "mismatch", f": it belongs to experiment {have!r}"); continue
+        diffs, unrecorded = _compare(old, r, root)
+        if diffs: say(r, "mismatch", ": " + "; ".join(diffs)); continue
+        try: lock = RunLock(r.out).acquire()
+        except RunError: say(r, "busy", ": a process runs in it (its lock is held); adopt it when it finished"); continue
+        try: _stamp(f, old, m.id)
+        finally: lock.release()
+        say(r, "stamped", f" (not recorded by its code, so not checked: {', '.join(unrecorded)})" if unrecorded else "")
+    n = Counter(status.values())
+    print(f"adopt {m.id}: {len(m.runs)} runs: " + ", ".join(f"{n[k]} {k}" for k in ("stamped", "already", "mismatch", "missing", "busy")), flush=True)
+    if n["mismatch"]: raise RunError(f"adopt {m.id}: {n['mismatch']} run(s) do not match the manifest; nothing written to them", code=1)
+    return status
