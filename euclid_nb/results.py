@@ -202,7 +202,10 @@ def plot_final(df: pd.DataFrame, # from `load_runs`
     for ax, task in zip(axes[0], tasks):
         d = fin[fin.task == task]
         sns.barplot(d, x=by, y="final", order=order, errorbar=None, ax=ax, color="#9ecae1")
-        sns.stripplot(d, x=by, y="final", order=order, ax=ax, color="k", size=5, jitter=0.1)
+        rng = np.random.default_rng(0)  # the dots' jitter is seeded: the same runs draw the same figure
+        for i, v in enumerate(order):
+            y = d.loc[d[by] == v, "final"].to_numpy()
+            ax.scatter(i + rng.uniform(-0.1, 0.1, len(y)), y, color="k", s=25, zorder=3)
         n = d.groupby(by).seed.nunique()
         seeds = f"{n.min()} seeds" if n.min() == n.max() else f"{n.min()}-{n.max()} seeds per bar"
         ax.set_title(f"{task} ({d.profile.iloc[0]} profile, {seeds})", fontsize=9)
