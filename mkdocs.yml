@@ -36,12 +36,13 @@ extra_css:
 
 plugins:
   - search
+  - offline  # search from file:// too: the index as search/search_index.js (a browser will not fetch a file:// JSON)
   - mkdocs-jupyter:
       include: ["*.ipynb"]  # docs/about.md stays a markdown page
       execute: false        # never run a notebook: the outputs stored in it are the page
       no_prompt: true       # no In [ ]: / Out[ ]: (nbdev's pages have none either)
       cache_dir: _site_src/cache  # relative to the repository root, where tools/docs.sh runs mkdocs
-      include_source: true  # a download link to the notebook on each page
+      include_source: true  # the staged notebook beside its page, linked by docs/overrides/main.html
       ignore_h1_titles: true  # titles come from the nav
       # MathJax 2 from the jupyter-server-mathjax wheel, copied into _site/assets/mathjax by tools/docs.sh with
       # config/euclid.js (its STIX-Web fonts)

@@ -107,7 +107,7 @@ for nb in sorted(NBS.glob("*.ipynb")):
             "## This site\n\nEach notebook in `nbs/` is a page, shown with the outputs it stored; the API of each module "
             "is in its notebook's `show_doc` cells. Built by `bash tools/docs.sh` with MkDocs + Material + "
             "mkdocs-jupyter, a pure-Python builder (Quarto, nbdev's own, cannot be installed here): see "
-            "[About these docs](about.md)."})
+            "[About these docs](about.html)."})  # a notebook's links are not rewritten: the page's name
     (DOCS / f"{name}.ipynb").write_text(json.dumps(d, indent=1))
     twins[name] = as_markdown(d)
     num = re.match(r"^(\d+[a-z]?)_", nb.name)
@@ -116,15 +116,38 @@ for nb in sorted(NBS.glob("*.ipynb")):
     label = f"{num.group(1)} {title[0].upper()}{title[1:]}" if num else title
     (nav["Experiments"] if num and num.group(1)[0] == "2" else nav["Library"]).append({label: f"{name}.ipynb"})
 for f in ("about.md", "extra.css"): shutil.copy(ROOT / "docs" / f, DOCS / f)
+shutil.rmtree(SRC / "overrides", ignore_errors=True); shutil.copytree(ROOT / "docs" / "overrides", SRC / "overrides")
 if (NBS / "llms.txt").exists(): shutil.copy(NBS / "llms.txt", DOCS / "llms.txt")
 (DOCS / "figures").mkdir()
 for f in (ROOT / "figures").iterdir():
     if f.suffix.lower() in (".png", ".jpg", ".jpeg", ".gif", ".svg", ".mp4", ".webm"): shutil.copy(f, DOCS / "figures")
-cfg = {"INHERIT": "../mkdocs.yml", "docs_dir": "docs", "site_dir": "../_site",
+cfg = {"INHERIT": "../mkdocs.yml", "docs_dir": "docs", "site_dir": "../_site", "theme": {"custom_dir": "overrides"},
        "nav": [{"Home": "index.ipynb"}, *({k: v} for k, v in nav.items() if v), {"About these docs": "about.md"}]}
 (SRC / "mkdocs.yml").write_text(json.dumps(cfg, indent=1))  # JSON is YAML
 subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "-q", "-f", str(SRC / "mkdocs.yml")], check=True)
 for name, md in twins.items(): (SITE / f"{name}.html.md").write_text(md)
+def fix_toc(html: str) -> str:
+    """mkdocs-jupyter's table of contents slugs a heading without its inline code (`Which agent: `AGENTS``: #which-agent,
+    a `make_env` heading: #_1, labelled ''), nbconvert's heading ids keep it (#which-agent-agents): point each such
+    link, and "Skip to content", at the heading it names (matched in order by its text without code), labelled with
+    the heading's whole text."""
+    text = lambda h: " ".join(re.sub(r"<[^>]+>", "", re.sub(r'<a class="anchor-link".*?</a>', "", h)).split())
+    heads = [(m.group(2), text(re.sub(r"<code>.*?</code>", "", m.group(3))), text(m.group(3)))
+             for m in re.finditer(r'<h([1-6]) id="([^"]*)"[^>]*>(.*?)</h\1>', html, flags=re.S)]
+    ids, at = {h[0] for h in heads}, [0]
+    def link(m):
+        href, label = m.group(2), " ".join(m.group(4).split())
+        if href in ids:
+            at[0] = next(i + 1 for i, h in enumerate(heads) if h[0] == href); return m.group(0)  # (the TOC is twice)
+        i = next((i for i in range(at[0], len(heads)) if heads[i][1] == label), None)
+        if i is None: return m.group(0)  # left for the link check below to report
+        at[0] = i + 1
+        return f'{m.group(1)}#{heads[i][0]}{m.group(3)}{heads[i][2]}{m.group(5)}'
+    html = re.sub(r'(<a href=")#([^"]*)(" class="md-nav__link">\s*<span class="md-ellipsis">)(.*?)(</span>)', link, html,
+                  flags=re.S)
+    h1 = next((h[0] for h in heads), None)
+    return re.sub(r'<a href="#[^"]*" class="md-skip">', f'<a href="#{h1}" class="md-skip">', html) if h1 else html
+
 # mkdocs-jupyter inlines JupyterLab's stylesheet (~0.6 MB) in every page: keep one copy, linked from each page
 css = {}
 for page in SITE.glob("*.html"):
@@ -133,7 +156,8 @@ for page in SITE.glob("*.html"):
         if len(m.group(1)) < 50_000: return m.group(0)
         fn = css.setdefault(m.group(1), f"assets/stylesheets/jupyter-{len(css)}.css")
         return f'<link rel="stylesheet" href="{fn}">'
-    page.write_text(re.sub(r'<style type="text/css">(.*?)</style>', extract, html, flags=re.S))
+    html = re.sub(r'<style type="text/css">(.*?)</style>', extract, html, flags=re.S)
+    page.write_text(fix_toc(html) if page.name != "404.html" else html)
 for text, fn in css.items(): (SITE / fn).write_text(text)
 shutil.copytree(Path(jupyter_server_mathjax.__file__).parent / "static", SITE / "assets" / "mathjax",
                 ignore=shutil.ignore_patterns("*.py", "localization"))
@@ -142,7 +166,24 @@ shutil.copytree(Path(jupyter_server_mathjax.__file__).parent / "static", SITE / 
 (SITE / "assets" / "mathjax" / "config" / "euclid.js").write_text(
     'MathJax.Hub.Config({"HTML-CSS": {availableFonts: [], preferredFont: null, webFont: "STIX-Web", imageFont: null}});\n'
     'MathJax.Ajax.loadComplete("[MathJax]/config/euclid.js");\n')
-n = len(list(SITE.glob("*.html")))
-print(f"docs: {n} pages in {SITE.relative_to(ROOT)}/ (open {SITE.relative_to(ROOT)}/index.html)")
+# link check: every relative href/src of a page (404.html's are absolute, for a server) names a file of the site,
+# and every #fragment a heading or element of the page it points at
+from html import unescape
+from urllib.parse import urlsplit, unquote
+pages = sorted(p for p in SITE.glob("*.html") if p.name != "404.html")
+page_ids = {p.name: set(re.findall(r'\sid="([^"]+)"', p.read_text())) for p in pages}
+links, broken = 0, []
+for page in pages:
+    for url in re.findall(r'<(?:a|img|link|script|source|video)\b[^>]*?\s(?:href|src)="([^"]*)"', page.read_text()):
+        u = urlsplit(unescape(url))
+        if u.scheme or u.netloc or not (u.path or u.fragment): continue
+        links += 1
+        target = (page.parent / unquote(u.path)) if u.path else page
+        if not target.exists(): broken.append(f"{page.name}: {url}")
+        elif u.fragment and target.suffix == ".html" and u.fragment not in page_ids.get(target.name, ()):
+            broken.append(f"{page.name}: {url} (no such anchor)")
+print(f"docs: {len(pages) + 1} pages in {SITE.relative_to(ROOT)}/ (open {SITE.relative_to(ROOT)}/index.html); "
+      f"{links} relative links, {len(broken)} broken")
+if broken: sys.exit("docs: broken links:\n  " + "\n  ".join(broken))
 PY
 echo "docs: built in $(( $(date +%s) - start )) s"
