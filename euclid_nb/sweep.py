@@ -239,7 +239,7 @@ def command(run: Run, threads: int) -> list:
 # %% ../nbs/17_sweep.ipynb #8dd90c3f
 def _die_with_parent():
     "In a run's process: SIGTERM when the sweep dies, even by SIGKILL (Linux's PR_SET_PDEATHSIG; elsewhere nothing)."
-    signal.signal(signal.SIGINT, signal.SIG_DFL)  # and Ctrl-C's default, also where the parent ignores SIGINT (a Ray worker)
+    signal.pthread_sigmask(signal.SIG_SETMASK, ())  # no signal blocked (a Ray worker's thread blocks SIGINT; a child inherits it)
     try: import ctypes; ctypes.CDLL(None).prctl(1, signal.SIGTERM)
     except (OSError, AttributeError): pass
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Creates .venv and installs euclid_nb with its dev extras on the CPU torch wheel.
-# On a GPU machine, install the CUDA torch build you want first (e.g. `pip install torch`), then `pip install -e ".[dev]"`.
+# Creates .venv and installs euclid_nb with its dev and ray extras on the CPU torch wheel (ray: `euclid sweep --backend
+# ray`, which the tests run; about 250 MB installed, seconds to install).
+# On a GPU machine, install the CUDA torch build you want first (e.g. `pip install torch`), then `pip install -e ".[dev,ray]"`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PYTHON:-python3}
@@ -8,5 +9,5 @@ PY=${PYTHON:-python3}
 . .venv/bin/activate
 pip install -q --upgrade pip
 python -c "import torch" 2>/dev/null || pip install -q torch==2.13.0
-pip install -q -e ".[dev]"
+pip install -q -e ".[dev,ray]"
 echo "euclid_nb installed in $(pwd)/.venv (torch $(python -c 'import torch; print(torch.__version__)'))"
