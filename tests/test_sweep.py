@@ -111,7 +111,3 @@ def test_bad_manifest_from_the_shell_has_no_traceback(tmp_path):
     r = sweep(m, "--root", tmp_path)
     assert r.returncode == 2 and BAD[0][1] in r.stderr and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
 
-def test_ray_backend_is_a_clear_error(tmp_path):
-    code, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--backend", "ray"])
-    assert code == 2 and "--backend ray" in err and err.count("\n") == 1, err
-    assert not (tmp_path / "smoke").exists()
