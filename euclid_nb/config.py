@@ -67,6 +67,7 @@ class PlannerConfig:
     horizon_schedule_steps: int = 0  # >0: grow the horizon from 1 to `horizon` over these agent steps (TD-MPC: 25000); EUCLID: off
     std_schedule_steps: int = 0  # >0: decay min_std from 0.5 to `min_std` over these agent steps (TD-MPC: 25000); EUCLID: off
     precision: str = "fp32"  # of the planner's forward passes: fp32 | bf16 | auto (as `train.precision`); at width 256 fp32 is faster
+    compile: bool = False  # torch.compile the value estimate (inductor): faster plans, a compile per horizon, batch and head; off until its learning parity is shown
 
 @dataclass
 class TrainConfig:

@@ -13,7 +13,8 @@ from .config import PlannerConfig
 from .nets import mlp, orthogonal_init, autocast
 
 # %% auto #0
-__all__ = ['linear_schedule', 'estimate_value', 'policy_trajectories', 'Planner', 'StubModel', 'bench_planner']
+__all__ = ['linear_schedule', 'estimate_value', 'compiled_estimate_value', 'policy_trajectories', 'Planner', 'StubModel',
+           'bench_planner']
 
 # %% ../nbs/08_planner.ipynb #b14fa586
 def _pi(model, z, std, cond):
@@ -68,6 +69,17 @@ def estimate_value(model, # world model with `next`, `reward`, `Q`, `pi`
     q1, q2 = _q(model, z, _pi(model, z, terminal_std, cond), cond)
     return G + discount * torch.min(q1.reshape(N), q2.reshape(N))
 
+# %% ../nbs/08_planner.ipynb #2f74da35
+_COMPILED = {}
+
+def compiled_estimate_value():
+    "`estimate_value` under `torch.compile` (one per process; dynamo may keep up to 64 versions of it: shapes, heads, stds)."
+    if "fn" not in _COMPILED:
+        import torch._dynamo
+        torch._dynamo.config.recompile_limit = max(torch._dynamo.config.recompile_limit, 64)
+        _COMPILED["fn"] = torch.compile(estimate_value, dynamic=False)
+    return _COMPILED["fn"]
+
 # %% ../nbs/08_planner.ipynb #2cc158b1
 @torch.no_grad()
 def policy_trajectories(model, # world model with `next` and `pi`
@@ -97,6 +109,7 @@ class Planner:
                  precision: str = "fp32", # fp32 | bf16: the model's forward passes under autocast; the MPPI statistics stay fp32
                 ):
         self.cfg, self.action_dim, self.gamma, self.policy_std, self.precision = cfg, action_dim, gamma, policy_std, precision
+        self._value = compiled_estimate_value() if getattr(cfg, "compile", False) else estimate_value
         self.reset()
 
     def reset(self):
@@ -168,7 +181,7 @@ class Planner:
         for _ in range(c.iterations):
             actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
             if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
-            value = estimate_value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
+            value = self._value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
                                    min_std if c.terminal_noise else 0.0).view(B, M).to(dt)
             value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
             elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max

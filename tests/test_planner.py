@@ -53,3 +53,20 @@ def test_single_latent_and_training_noise():
 
 def test_bench_planner_runs():
     assert bench_planner(StubModel(8, 2, hidden=16), 8, make_config("smoke").planner, seconds=0.05) > 0
+
+
+def test_compiled_value_estimate_matches_eager():
+    "`planner.compile`: the compiled value estimate gives the eager one's values (up to float reordering), and plans run."
+    from euclid_nb.planner import compiled_estimate_value, estimate_value, StubModel, Planner
+    from euclid_nb.config import PlannerConfig
+    torch.manual_seed(0)
+    model = StubModel(8, 2, hidden=32)
+    z, acts = torch.randn(40, 8), torch.rand(3, 40, 2) * 2 - 1
+    with torch.no_grad():
+        want = estimate_value(model, z, acts, 0.99, 0, None, 0.0)
+        got = compiled_estimate_value()(model, z, acts, 0.99, 0, None, 0.0)
+    torch.testing.assert_close(got, want, rtol=1e-5, atol=1e-5)
+    p = Planner(PlannerConfig(horizon=3, num_samples=16, num_elites=4, iterations=2, compile=True), 2)
+    assert p._value is compiled_estimate_value()
+    a = p.plan(model, z[:2])
+    assert a.shape == (2, 2) and torch.isfinite(a).all() and a.abs().max() <= 1
