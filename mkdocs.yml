@@ -6,10 +6,9 @@ site_name: euclid_nb
 site_description: >-
   A literate, tested reproduction of EUCLID (Yuan et al., ICLR 2023): model-based unsupervised RL with a
   multi-choice dynamics model
-# The same address as `Documentation` in pyproject.toml, from which nbdev writes the module docstrings' and
-# nbs/llms.txt's links (<site_url><module>.html.md): pages are named as nbdev names them (01_envs -> envs.html) and
-# every page also gets its markdown twin (envs.html.md).
-site_url: https://euclid-nb.github.io/euclid_nb/
+# No site_url: the site is not published anywhere yet, so nothing links to an address that does not exist
+# (pyproject.toml names no Documentation URL either; nbdev then writes no `Docs:` links). `bash tools/docs.sh` builds
+# _site/, which opens from disk. When it is published, set site_url here and Documentation in pyproject.toml.
 use_directory_urls: false  # envs.html, not envs/: the nbdev links above, and _site/ opens from disk (file://)
 docs_dir: _site_src/docs   # overridden by the generated config; the notebooks are staged there
 site_dir: _site

@@ -12,7 +12,7 @@
 # comes from the jupyter-server-mathjax wheel (copied into _site/assets/mathjax), fonts are the system's, search is
 # local. The notebooks are staged in _site_src/ (cells flagged `#| hide` dropped, `#|` lines removed, `#| echo:
 # false` shows only the output, ../figures/ links pointed at the site's figures/), named as nbdev names pages
-# (01_envs -> envs.html), each with a markdown twin (envs.html.md) for the links in nbs/llms.txt and the docstrings.
+# (01_envs -> envs.html), each with a markdown twin (envs.html.md), the form nbdev's llms.txt links to once the site is published.
 #
 # Usage: bash tools/docs.sh    then open _site/index.html (no server needed).
 set -euo pipefail
