@@ -5,10 +5,12 @@ and a toy world model for the planner."""
 
 # %% auto #0
 __all__ = ['REWARD_CHECKS', 'tol_gauss_above', 'tol_linear_above', 'fresh_data', 'walker_flip_formula', 'quadruped_formula',
-           'jaco_formula', 'kick_walker', 'kick_quadruped', 'kick_jaco', 'reward_pairs', 'Bandit']
+           'jaco_formula', 'kick_walker', 'kick_quadruped', 'kick_jaco', 'reward_pairs', 'Bandit',
+           'wait_for_checkpoint', 'process_alive']
 
 # %% ../nbs/08c_testing.ipynb #140b1bf7
-import math
+import math, os, time
+from pathlib import Path
 from functools import partial
 import numpy as np
 import torch
@@ -104,3 +106,23 @@ class Bandit:
     def pi(self, z, std=0.0, cond=None):
         a = z.clamp(-1, 1) if self.oracle else torch.zeros_like(z)
         return (a + std * torch.randn_like(a)).clamp(-1, 1)
+
+# %% ../nbs/08c_testing.ipynb #e8d47f5c
+def wait_for_checkpoint(run_dir: Path, # a run folder
+                        after: float, # a time (`time.time()`): the checkpoint must be newer
+                        old_pid: str | None = None, # the pid of an earlier owner, to be ignored
+                        timeout: float = 240, # seconds
+                       ) -> str:
+    "Wait until the run's owner (not `old_pid`) wrote a checkpoint later than `after`; its pid, or `AssertionError`."
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        ck, lock = Path(run_dir) / "checkpoint.pt", Path(run_dir) / ".lock"
+        pid = lock.read_text().strip() if lock.exists() else ""
+        if pid and pid != old_pid and ck.exists() and ck.stat().st_mtime > after: return pid
+        time.sleep(0.1)
+    raise AssertionError(f"{run_dir}: no new checkpoint in {timeout}s")
+
+def process_alive(pid) -> bool:
+    "Is there a process with this pid?"
+    try: os.kill(int(pid), 0); return True
+    except ProcessLookupError: return False

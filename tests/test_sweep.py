@@ -2,6 +2,7 @@
 import json, os, signal, subprocess, sys, time
 from pathlib import Path
 import pytest
+from euclid_nb.testing import wait_for_checkpoint, process_alive  # shared with notebook 08c_testing
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
@@ -34,19 +35,6 @@ def test_smoke_manifest_runs_then_skips(tmp_path):
     dry = sweep(SMOKE, "--root", tmp_path, "--dry-run")
     assert dry.returncode == 0 and dry.stdout.count("# finished: OMP_NUM_THREADS=1 euclid ") == 3, dry.stdout
 
-def _wait_checkpoint(run_dir: Path, after: float, old_pid=None, timeout=240) -> str:
-    "Wait until the run's process (not `old_pid`) wrote a checkpoint later than `after`; its pid."
-    t0 = time.time()
-    while time.time() - t0 < timeout:
-        ck, lock = run_dir / "checkpoint.pt", run_dir / ".lock"
-        pid = lock.read_text().strip() if lock.exists() else ""
-        if pid and pid != old_pid and ck.exists() and ck.stat().st_mtime > after: return pid
-        time.sleep(0.1)
-    raise AssertionError(f"{run_dir}: no new checkpoint in {timeout}s")
-
-def _alive(pid) -> bool:
-    try: os.kill(int(pid), 0); return True
-    except ProcessLookupError: return False
 
 def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
     m = tmp_path / "kill.toml"
@@ -54,7 +42,7 @@ def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
     runs = tmp_path / "runs"; run_dir, log = runs / "kill" / "tdmpc_walker_stand_s0", runs / "kill" / "tdmpc_walker_stand_s0.log"
     # 1. the run is killed (kill -9) and not retried: reported, exit 1, its checkpoint kept
     p = sweep(m, "--root", runs, "--retries", "0", wait=False)
-    pid = _wait_checkpoint(run_dir, 0); os.kill(int(pid), signal.SIGKILL)
+    pid = wait_for_checkpoint(run_dir, 0); os.kill(int(pid), signal.SIGKILL)
     out, err = p.communicate(timeout=120)
     assert p.returncode == 1, out + err
     assert "failed tdmpc_walker_stand_s0: killed by SIGKILL after 1 attempt(s)" in out and "1 failed" in out, out
@@ -62,13 +50,13 @@ def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
     assert (run_dir / "checkpoint.pt").exists() and not (run_dir / "done.json").exists()
     # 2. the next sweep resumes it; Ctrl-C (SIGINT to the sweep) stops the run and the sweep, exit 130
     t = time.time(); p = sweep(m, "--root", runs, wait=False)
-    pid = _wait_checkpoint(run_dir, t, old_pid=pid); os.kill(p.pid, signal.SIGINT)
+    pid = wait_for_checkpoint(run_dir, t, old_pid=pid); os.kill(p.pid, signal.SIGINT)
     out, err = p.communicate(timeout=120)
     assert p.returncode == 130 and "stopped tdmpc_walker_stand_s0 (exit 130 (interrupted))" in out, out + err
-    assert "interrupted; rerun the same sweep to resume" in err and not _alive(pid)
+    assert "interrupted; rerun the same sweep to resume" in err and not process_alive(pid)
     # 3. killed again, and this sweep retries it once: done
     t = time.time(); p = sweep(m, "--root", runs, "--retries", "1", wait=False)
-    pid = _wait_checkpoint(run_dir, t, old_pid=pid); os.kill(int(pid), signal.SIGKILL)
+    pid = wait_for_checkpoint(run_dir, t, old_pid=pid); os.kill(int(pid), signal.SIGKILL)
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, out + err
     assert "killed by SIGKILL; retrying" in out and "done   tdmpc_walker_stand_s0" in out, out

@@ -3,6 +3,7 @@ finished; a run killed mid-way retried and resumed; Ctrl-C stops the sweep and i
 import contextlib, io, json, os, signal, subprocess, sys, time
 from pathlib import Path
 import pytest
+from euclid_nb.testing import wait_for_checkpoint, process_alive  # shared with notebook 08c_testing
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
@@ -47,19 +48,6 @@ def test_smoke_manifest_on_ray_runs_then_skips(tmp_path, ray2):
     assert code == 0 and "start" not in again and all(f"skip   {r.name}" in again for r in runs), again + err
     assert f"0 done, {len(runs)} finished before, 0 failed" in again
 
-def _wait_checkpoint(run_dir: Path, after: float, old_pid=None, timeout=240) -> str:
-    "Wait until the run's process (not `old_pid`) wrote a checkpoint later than `after`; its pid."
-    t0 = time.time()
-    while time.time() - t0 < timeout:
-        ck, lock = run_dir / "checkpoint.pt", run_dir / ".lock"
-        pid = lock.read_text().strip() if lock.exists() else ""
-        if pid and pid != old_pid and ck.exists() and ck.stat().st_mtime > after: return pid
-        time.sleep(0.1)
-    raise AssertionError(f"{run_dir}: no new checkpoint in {timeout}s")
-
-def _alive(pid) -> bool:
-    try: os.kill(int(pid), 0); return True
-    except ProcessLookupError: return False
 
 @needs_ray
 def test_killed_run_is_retried_and_resumed_and_ctrl_c_stops_the_sweep(tmp_path):
@@ -70,13 +58,13 @@ def test_killed_run_is_retried_and_resumed_and_ctrl_c_stops_the_sweep(tmp_path):
     # 1. the sweep (with a local Ray of its own) runs it; kill -9 the run: the sweep retries it, the retry resumes;
     #    then Ctrl-C (SIGINT to the sweep): the task is cancelled, the run stops, exit 130
     t = time.time(); p = subprocess.Popen(cmd + ["--retries", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT)
-    pid = _wait_checkpoint(run_dir, t); os.kill(int(pid), signal.SIGKILL)
-    pid = _wait_checkpoint(run_dir, time.time(), old_pid=pid); os.kill(p.pid, signal.SIGINT)
+    pid = wait_for_checkpoint(run_dir, t); os.kill(int(pid), signal.SIGKILL)
+    pid = wait_for_checkpoint(run_dir, time.time(), old_pid=pid); os.kill(p.pid, signal.SIGINT)
     out, err = p.communicate(timeout=120)
     assert p.returncode == 130, out + err
     assert "failed tdmpc_walker_stand_s0: killed by SIGKILL; retrying" in out, out
     assert "stopped tdmpc_walker_stand_s0 (exit 130 (interrupted))" in out, out
-    assert "interrupted; rerun the same sweep to resume" in err and not _alive(pid), err
+    assert "interrupted; rerun the same sweep to resume" in err and not process_alive(pid), err
     assert (run_dir / "checkpoint.pt").exists() and not (run_dir / "done.json").exists()
     # 2. the next sweep resumes it to the end
     r = subprocess.run(cmd, capture_output=True, text=True, env=ENV, cwd=ROOT, timeout=300)
