@@ -16,9 +16,11 @@ __all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'ex
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
-    "Human name of a run's method, e.g. 'EUCLID (disagreement)' or 'TD-MPC'; ' [bf16]' when its updates ran in bf16."
+    "Human name of a run's method, e.g. 'EUCLID (disagreement)' or 'TD-MPC'; ' [bf16]' when its updates ran in bf16, ' [compiled planner]' with `planner.compile`."
     prec = (cfg.get("resolved_precision") or {}).get("train") or (cfg.get("train") or {}).get("precision", "fp32")
-    return _method_label(cfg) + (" [bf16]" if prec == "bf16" else "") + (" (superseded)" if superseded(cfg) else "")
+    compiled = bool((cfg.get("planner") or {}).get("compile"))
+    return (_method_label(cfg) + (" [bf16]" if prec == "bf16" else "") + (" [compiled planner]" if compiled else "")
+            + (" (superseded)" if superseded(cfg) else ""))
 
 def superseded(cfg: dict) -> str | None:
     "Why a run was made by code whose defaults issue 10 replaced (its config lacks the settings of the fix), or None."
