@@ -3,10 +3,7 @@
 # Prints one JSON object: the first compiled plan's seconds (compile included), the largest action difference over
 # 20 plans drawn with the same seeds (0 where the compiled value estimate picks the same elites), and plans/s of the
 # eager and the compiled planner (two rounds each) and of TD-MPC's code (its src/ fetched to TDMPC_DIR; never copied).
-# Measured 2026-12-13 23:09-23:11 UTC on the idle 2-core machine (the output was not kept; rerun it on an idle machine):
-#   2 threads: eager 44.7 / 41.8, compiled 57.1 / 57.1, TD-MPC's code 46.3 plans/s; first compiled plan 7.5 s.
-#   1 thread, planner.terminal_noise=false: eager 27.4 / 30.5, compiled 43.0 / 41.9, TD-MPC's code 32.1; 16 of 20
-#   seeded plans identical to eager, the largest difference 0.057.
+# Stored outputs: results/bench/planner_compile_cpu_{1thread,2threads}_*.json (with planner.terminal_noise=false).
 import json, sys, time, torch
 from euclid_nb.bench import _rate, tdmpc_code_rates
 from euclid_nb.config import make_config
