@@ -4,7 +4,7 @@
 
 # %% ../nbs/08_planner.ipynb #6f9a6067
 from __future__ import annotations
-import time
+import functools, time, warnings
 import torch
 import torch.nn as nn
 from .config import PlannerConfig
@@ -68,15 +68,22 @@ def estimate_value(model, # world model with `next`, `reward`, `Q`, `pi`
     return G + discount * torch.min(q1.reshape(N), q2.reshape(N))
 
 # %% ../nbs/08_planner.ipynb #2f74da35
-_COMPILED = {}
-
+@functools.cache
 def compiled_estimate_value():
     "`estimate_value` under `torch.compile` (one per process; dynamo may keep up to 64 versions of it: shapes, heads, stds)."
-    if "fn" not in _COMPILED:
-        import torch._dynamo
-        torch._dynamo.config.recompile_limit = max(torch._dynamo.config.recompile_limit, 64)
-        _COMPILED["fn"] = torch.compile(estimate_value, dynamic=False)
-    return _COMPILED["fn"]
+    import torch._dynamo
+    torch._dynamo.config.recompile_limit = max(torch._dynamo.config.recompile_limit, 64)
+    return torch.compile(estimate_value, dynamic=False)
+
+def _value_or_eager(planner, *args):
+    "The planner's value estimate; if compiling it fails (no C++ compiler, an unsupported op), a warning and the eager one from then on."
+    if planner._value is estimate_value: return estimate_value(*args)
+    import torch._dynamo
+    try: return planner._value(*args)
+    except torch._dynamo.exc.TorchDynamoException as e:
+        warnings.warn(f"planner.compile: torch.compile failed ({type(e).__name__}: {str(e).splitlines()[0][:200]}); planning eagerly")
+        planner._value = estimate_value
+        return estimate_value(*args)
 
 # %% ../nbs/08_planner.ipynb #2cc158b1
 @torch.no_grad()
@@ -107,7 +114,7 @@ class Planner:
                  precision: str = "fp32", # fp32 | bf16: the model's forward passes under autocast; the MPPI statistics stay fp32
                 ):
         self.cfg, self.action_dim, self.gamma, self.policy_std, self.precision = cfg, action_dim, gamma, policy_std, precision
-        self._value = compiled_estimate_value() if getattr(cfg, "compile", False) else estimate_value
+        self._value = compiled_estimate_value() if cfg.compile else estimate_value
         self.reset()
 
     def reset(self):
@@ -179,8 +186,8 @@ class Planner:
         for _ in range(c.iterations):
             actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
             if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
-            value = self._value(model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
-                                   min_std if c.terminal_noise else 0.0).view(B, M).to(dt)
+            value = _value_or_eager(self, model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
+                                    min_std if c.terminal_noise else 0.0).view(B, M).to(dt)
             value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
             elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max
             elite = actions.gather(2, idx.view(1, B, k, 1).expand(L, B, k, A))  # [L, B, k, A]

@@ -172,9 +172,10 @@ def plot_curves(df: pd.DataFrame, # from `load_runs`
     fig, axes = plt.subplots(1, len(tasks), figsize=(5 * len(tasks), 3.6), squeeze=False)
     for ax, task in zip(axes[0], tasks):
         d = df[df.task == task]
-        sns.lineplot(d, x="frame", y="episode_return", hue="label", hue_order=[l for l in labels if l in set(d.label)],
-                     palette=palette, errorbar="sd", ax=ax, marker="o", markersize=3)
-        seeds = d.groupby("label").seed.nunique().reindex([l for l in labels if l in set(d.label)]).to_dict()
+        here = [l for l in labels if l in set(d.label)]
+        sns.lineplot(d, x="frame", y="episode_return", hue="label", hue_order=here, palette=palette, errorbar="sd", ax=ax,
+                     marker="o", markersize=3)
+        seeds = d.groupby("label").seed.nunique().reindex(here).to_dict()
         ax.set_title(f"{task} ({d.profile.iloc[0]} profile; seeds per method: " + ", ".join(f"{v}" for v in seeds.values()) + ")", fontsize=9)
         ax.set_xlabel("fine-tuning / training frames"); ax.set_ylabel("episode return")
         ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda x, _: f"{x / 1000:g}k"))

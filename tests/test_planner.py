@@ -70,3 +70,20 @@ def test_compiled_value_estimate_matches_eager():
     assert p._value is compiled_estimate_value()
     a = p.plan(model, z[:2])
     assert a.shape == (2, 2) and torch.isfinite(a).all() and a.abs().max() <= 1
+
+
+def test_compile_failure_falls_back_to_eager():
+    "A compile that fails (e.g. no C++ compiler) warns once and plans with the eager value estimate, the same plan."
+    import torch._dynamo
+    from euclid_nb.planner import estimate_value
+    cfg = PlannerConfig(horizon=3, num_samples=16, num_elites=4, iterations=2, compile=True)
+    model = StubModel(8, 2, hidden=32)
+    z = torch.randn(2, 8)
+    def broken(*a): raise torch._dynamo.exc.TorchDynamoException("inductor: no working C++ compiler")
+    p = Planner(cfg, 2); p._value = broken
+    torch.manual_seed(1)
+    with pytest.warns(UserWarning, match="planner.compile: torch.compile failed"): got = p.plan(model, z)
+    assert p._value is estimate_value
+    torch.manual_seed(1)
+    want = Planner(PlannerConfig(horizon=3, num_samples=16, num_elites=4, iterations=2), 2).plan(model, z)
+    torch.testing.assert_close(got, want)
