@@ -42,6 +42,7 @@ class Run:
     out: Path
     after: str | None = None  # the pre-training run it fine-tunes (or measures zero-shot)
     spec: dict | None = None  # its values in the manifest (command, agent, explore, task, seed, frames, set ...)
+    group: int = 0  # its [[runs]] table, counted from 1 in the file
 
 @dataclass
 class Manifest:
@@ -168,7 +169,7 @@ def load_manifest(path, # a TOML manifest, e.g. experiments/smoke.toml
     def add(name, run, i):
         if name in made: raise ConfigError(f"{path}: run {name!r} is made by [[runs]] #{made[name]} and #{i}; "
                                            f"give them name templates that tell the runs apart")
-        made[name] = i; runs[name] = run
+        made[name] = i; runs[name] = run; run.group = i
     for ft in (False, True):  # pre-training and scratch runs first: fine-tuning and zero-shot runs refer to them
         for i, spec in enumerate(groups, 1):
             where = f"{path}: [[runs]] #{i}"

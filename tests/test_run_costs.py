@@ -1,0 +1,66 @@
+"tools/run_costs.py --plan: a manifest priced at the wall-clock rates of finished runs, grouped by stage and kind."
+import json, subprocess, sys
+from pathlib import Path
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+import run_costs  # noqa: E402
+
+MANIFEST = '''id = "costs"
+profile = "cpu"
+seeds = [0, 1]
+# ---- stage 1: the pre-training and its fine-tuning ----
+[[runs]]
+command = "pretrain"
+domain = "walker"
+frames = 10000
+set = ["model.num_heads=1"]
+name = "pt_s{seed}"
+[[runs]]
+command = "finetune"
+from = "pt_s{seed}"
+task = "walker_run"
+frames = 6000
+# ---- stage 2: from scratch ----
+[[runs]]
+command = "train"
+task = ["walker_stand", "walker_walk"]
+frames = 3000
+'''
+
+def fake_run(d: Path, cfg: dict, frames: int, wall_s: float, evals=None):
+    "A finished run folder: config.json, done.json and, for a learning run, eval.csv with wall_s."
+    d.mkdir(parents=True)
+    base = {"profile": "cpu", "seed": 0, "train": {"threads": 1, "seed_frames": 1000}, "model": {"num_heads": 4}, "explore": {"method": "disagreement"}}
+    (d / "config.json").write_text(json.dumps({**base, **cfg}))
+    (d / "done.json").write_text(json.dumps({"frames": frames, "wall_s": wall_s}))
+    if evals: pd.DataFrame(evals, columns=["frame", "episode_return", "wall_s"]).to_csv(d / "eval.csv", index=False)
+
+def test_plan_prices_each_stage_and_kind(tmp_path):
+    root = tmp_path / "results"
+    # EUCLID w/o MCL pre-training: 10 frames/s; its fine-tuning: 4 frames/s once learning (the seed frames' 1 s excluded)
+    fake_run(root / "a", {"method": "euclid", "mode": "pretrain", "model": {"num_heads": 1}}, 1000, 100.0)
+    fake_run(root / "b", {"method": "euclid", "mode": "finetune", "model": {"num_heads": 1}}, 5000, 0,
+             [[0, 1, 0.0], [1000, 1, 1.0], [5000, 1, 1001.0]])
+    fake_run(root / "c", {"method": "tdmpc", "mode": "scratch"}, 2000, 1000.0)  # 2 frames/s
+    fake_run(root / "d", {"method": "tdmpc", "mode": "scratch", "train": {"threads": 2}}, 2000, 1.0)  # two threads: not a rate
+    m = tmp_path / "costs.toml"; m.write_text(MANIFEST)
+    p = run_costs.plan(m, root, workers=2)
+    assert list(p.stage) == ["stage 1: the pre-training and its fine-tuning"] * 2 + ["stage 2: from scratch"]
+    assert list(p.kind) == ["euclid pretrain disagreement H=1", "euclid finetune disagreement H=1", "tdmpc scratch -"]  # H from the parent
+    assert list(p.runs) == [2, 2, 4] and list(p.frames) == [20000, 12000, 12000]
+    assert list(p.wall_fps) == [10.0, 4.0, 2.0]
+    hours = [20000 / 10 / 3600, 12000 / 4 / 3600, 12000 / 2 / 3600]
+    assert p.core_hours.tolist() == pytest.approx([round(h, 1) for h in hours])
+    assert p.machine_hours_so_far.iloc[-1] == pytest.approx(round(sum(hours) / 2, 1))
+
+def test_plan_says_when_no_run_of_a_kind_exists(tmp_path):
+    m = tmp_path / "costs.toml"; m.write_text(MANIFEST)
+    (tmp_path / "results").mkdir()
+    r = subprocess.run([sys.executable, str(ROOT / "tools" / "run_costs.py"), "--plan", str(m), "--root", str(tmp_path / "results"), "--markdown"],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("| stage | kind | runs |") and r.stdout.count("no finished run") == 3
+    assert "8 runs (0 finished)" in r.stdout
