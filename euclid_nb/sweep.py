@@ -21,7 +21,7 @@ __all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manif
            'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
-COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set"}
+COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set", "stage"}  # stage: a label for reports, runs nothing
 RUN_KEYS = {"train": {"agent", "variant", "task"}, "pretrain": {"agent", "explore", "domain"},
             "finetune": {"from", "snapshot", "task", "agent", "explore"},  # besides COMMON_KEYS; a fine-tuning's agent and
             "zero-shot": {"from", "snapshot", "tasks", "episodes", "agent", "explore"}}  # explore are its pre-training's
@@ -80,7 +80,7 @@ def _points(spec, top, where) -> list[dict]:
     if missing: raise ConfigError(f"{where}: missing {', '.join(missing)}")
     spec = {**_DEFAULTS[cmd], "profile": top.get("profile", "cpu"), "seeds": top.get("seeds", [0]),
             **({"dir": top["dir"]} if "dir" in top else {}), **spec}
-    for k in ("name", "dir", "from", "profile"):
+    for k in ("name", "dir", "from", "profile", "stage"):
         if k in spec and not isinstance(spec[k], str): raise ConfigError(f"{where}: {k} must be a string, got {spec[k]!r}")
     for k in ("snapshot", "episodes"):
         if k in spec and (not isinstance(spec[k], int) or isinstance(spec[k], bool)):

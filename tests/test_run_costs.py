@@ -11,20 +11,21 @@ import run_costs  # noqa: E402
 MANIFEST = '''id = "costs"
 profile = "cpu"
 seeds = [0, 1]
-# ---- stage 1: the pre-training and its fine-tuning ----
 [[runs]]
+stage = "1: the pre-training and its fine-tuning"
 command = "pretrain"
 domain = "walker"
 frames = 10000
 set = ["model.num_heads=1"]
 name = "pt_s{seed}"
 [[runs]]
+stage = "1: the pre-training and its fine-tuning"
 command = "finetune"
 from = "pt_s{seed}"
 task = "walker_run"
 frames = 6000
-# ---- stage 2: from scratch ----
 [[runs]]
+stage = "2: from scratch"
 command = "train"
 task = ["walker_stand", "walker_walk"]
 frames = 3000
@@ -48,7 +49,7 @@ def test_plan_prices_each_stage_and_kind(tmp_path):
     fake_run(root / "d", {"method": "tdmpc", "mode": "scratch", "train": {"threads": 2}}, 2000, 1.0)  # two threads: not a rate
     m = tmp_path / "costs.toml"; m.write_text(MANIFEST)
     p = run_costs.plan(m, root, workers=2)
-    assert list(p.stage) == ["stage 1: the pre-training and its fine-tuning"] * 2 + ["stage 2: from scratch"]
+    assert list(p.stage) == ["1: the pre-training and its fine-tuning"] * 2 + ["2: from scratch"]
     assert list(p.kind) == ["euclid pretrain disagreement H=1", "euclid finetune disagreement H=1", "tdmpc scratch -"]  # H from the parent
     assert list(p.runs) == [2, 2, 4] and list(p.frames) == [20000, 12000, 12000]
     assert list(p.wall_fps) == [10.0, 4.0, 2.0]

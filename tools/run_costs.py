@@ -12,7 +12,7 @@ at a time with one thread each, the way experiments run, so the rates include th
 machine at the time. A rate is a median over a run's episodes, then the median and range over runs. Hours per 100k
 frames follow from the median.
 
-With --plan: the manifest's runs, grouped by stage (its `# ---- stage ...` comments) and kind, each priced at the
+With --plan: the manifest's runs, grouped by stage (each [[runs]] table's `stage` label) and kind, each priced at the
 wall-clock rate of the finished runs of its kind (cpu profile, fp32, one thread each, two side by side): frames over
 wall seconds once the run learns, evaluations, head selection and snapshots included (`wall_rate`). A kind with no
 finished run is priced at the nearest kind (same method, mode and heads, then same method and mode), and says so.
@@ -100,12 +100,7 @@ def _price(r: pd.DataFrame, k: dict) -> tuple:
 
 def plan(manifest, root="results", workers: int = 2) -> pd.DataFrame:
     "A manifest's runs grouped by stage and kind in the order they go: runs, frames, finished, the rate used, core- and machine-hours."
-    import re
     from euclid_nb.sweep import load_manifest
-    stages, cur = [], "-"
-    for line in Path(manifest).read_text().splitlines():  # a [[runs]] table's stage: the last '# ---- stage ...' line above it
-        if (s := re.match(r"#\s*-+\s*(stage .*?)\s*-{3,}", line)): cur = s.group(1)
-        if line.startswith("[[runs]]"): stages.append(cur)
     r, rows = rates(root), {}
     runs = load_manifest(manifest, root).runs
     by_name = {x.name: x for x in runs}
@@ -113,7 +108,7 @@ def plan(manifest, root="results", workers: int = 2) -> pd.DataFrame:
         k = _run_kind({**run.spec, "set": by_name[run.after].spec.get("set")} if run.after else run.spec)
         frames = run.spec.get("frames") or 0
         if k["mode"] == "zero-shot": frames = 4 * len(run.spec.get("tasks") or range(4)) * run.spec.get("episodes", 5) * 1000
-        key = (stages[run.group - 1], *k.values())
+        key = (run.spec.get("stage", "-"), *k.values())
         if key not in rows:
             rate, how = _price(r, k)
             rows[key] = {"stage": key[0], "kind": f"{k['method']} {k['mode']} {k['explore'] or '-'}" + (f" H={k['heads']}" if k["heads"] != "-" else "")
