@@ -15,8 +15,8 @@ from rliable import library as rly, metrics
 from .envs import normalized_score
 
 # %% auto #0
-__all__ = ['METRICS', 'returns_at', 'score_matrices', 'aggregate_scores', 'markdown_table', 'verdict', 'improvement',
-           'plot_aggregates', 'plot_improvement', 'plot_profiles']
+__all__ = ['METRICS', 'returns_at', 'score_matrices', 'aggregate_scores', 'markdown_table', 'per_task_table', 'to_markdown',
+           'verdict', 'improvement', 'plot_aggregates', 'plot_improvement', 'plot_profiles']
 
 # %% ../nbs/12b_aggregate.ipynb #69d121fb
 _RUN_KEYS = ["run", "label", "task", "seed", "profile", "pretrain_frames", "train_frames"]
@@ -83,6 +83,41 @@ def markdown_table(agg: pd.DataFrame, # from `aggregate_scores`
         d = d.set_index("metric")
         cells = [f"{k * d.value[n]:.1f} [{k * d.low[n]:.1f}, {k * d.high[n]:.1f}]" for n in names]
         lines.append(f"| {m} | " + " | ".join(cells) + f" | {d.runs.iloc[0]} x {d.tasks.iloc[0]} |")
+    return "\n".join(lines)
+
+# %% ../nbs/12b_aggregate.ipynb #6249f6da
+def _interval(v, digits: int, n_boot: int, seed: int) -> str:
+    from euclid_nb.results import bootstrap_ci
+    if len(v) == 0: return "-"
+    m, lo, hi = bootstrap_ci(v, n_boot, seed=seed)
+    return f"{m:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}] (n={len(v)})"
+
+def per_task_table(per_run: pd.DataFrame, # one row per run with label, task, seed, episode_return (`returns_at`)
+                   tasks=None, # the rows, in order (default: every task in the table, sorted)
+                   labels=None, # the columns, in order (default: every label, sorted)
+                   n_boot: int = 10_000, # bootstrap resamples per cell
+                   seed: int = 0, # of the resampling
+                  ) -> pd.DataFrame:
+    "Per task and method 'mean [95% interval] (n seeds)' of the return, and a last row of the mean expert-normalized score (%) per seed."
+    tasks = list(tasks or sorted(per_run.task.unique()))
+    labels = list(labels or sorted(per_run.label.unique()))
+    rows = {t: {l: _interval(per_run[(per_run.task == t) & (per_run.label == l)].episode_return.to_numpy(), 0, n_boot, seed)
+                for l in labels} for t in tasks}
+    norm = {}
+    for l in labels:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            try: s = 100 * score_matrices(per_run, tasks, [l])[l].mean(1)
+            except ValueError: s = np.array([])  # no seed with every task yet
+        norm[l] = _interval(s, 1, n_boot, seed)
+    rows["normalized score (%)"] = norm
+    return pd.DataFrame(rows).T.rename_axis("task")
+
+def to_markdown(df: pd.DataFrame) -> str:
+    "A DataFrame as a markdown table, its index as the first column."
+    head = [df.index.name or "", *map(str, df.columns)]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    lines += ["| " + " | ".join(map(str, [i, *row])) + " |" for i, row in zip(df.index, df.to_numpy())]
     return "\n".join(lines)
 
 # %% ../nbs/12b_aggregate.ipynb #07d208fe

@@ -162,8 +162,10 @@ def compare(a, # the method's value per seed
 def plot_curves(df: pd.DataFrame, # from `load_runs`
                 tasks=None, # tasks to draw (default all)
                 path=None, # save the figure here (PNG)
-                title: str = ""):
-    "Evaluation return against fine-tuning frames, mean ± std over seeds, one panel per task."
+                title: str = "",
+                errorbar="sd", # the band: "sd" (± std over seeds) or ("ci", 95) (95% bootstrap interval of the mean)
+               ):
+    "Evaluation return against fine-tuning frames, the mean over seeds with a band (std or 95% interval), one panel per task."
     import matplotlib, matplotlib.ticker  # no backend forced: inline in a notebook, Agg where there is no display
     import matplotlib.pyplot as plt, seaborn as sns
     tasks = list(tasks or sorted(df.task.unique()))
@@ -173,7 +175,7 @@ def plot_curves(df: pd.DataFrame, # from `load_runs`
     for ax, task in zip(axes[0], tasks):
         d = df[df.task == task]
         here = [l for l in labels if l in set(d.label)]
-        sns.lineplot(d, x="frame", y="episode_return", hue="label", hue_order=here, palette=palette, errorbar="sd", ax=ax,
+        sns.lineplot(d, x="frame", y="episode_return", hue="label", hue_order=here, palette=palette, errorbar=errorbar, seed=0, ax=ax,
                      marker="o", markersize=3)
         seeds = d.groupby("label").seed.nunique().reindex(here).to_dict()
         ax.set_title(f"{task} ({d.profile.iloc[0]} profile; seeds per method: " + ", ".join(f"{v}" for v in seeds.values()) + ")", fontsize=9)
@@ -195,15 +197,19 @@ def plot_final(df: pd.DataFrame, # from `load_runs`
                by: str = "label", # the column that names the variants (x axis)
                path=None, # save the figure here (PNG)
                title: str = "", order=None, # x order (default sorted)
-               xlabel: str | None = None):
+               xlabel: str | None = None,
+               ncols: int | None = None, # panels per row (default: every task in one row)
+              ):
     "Final evaluation return per variant: the mean over seeds as a bar, each seed as a dot, one panel per task."
     import matplotlib
     import matplotlib.pyplot as plt, seaborn as sns
     fin = final_returns(df)
     tasks = sorted(fin.task.unique())
     order = list(order or sorted(fin[by].unique()))
-    fig, axes = plt.subplots(1, len(tasks), figsize=(max(4.5, 1.2 * len(order) + 2) * len(tasks), 3.8), squeeze=False)
-    for ax, task in zip(axes[0], tasks):
+    ncols = min(ncols or len(tasks), len(tasks)); nrows = -(-len(tasks) // ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(max(4.5, 1.2 * len(order) + 2) * ncols, 3.8 * nrows), squeeze=False)
+    for ax in axes.flat[len(tasks):]: ax.set_visible(False)
+    for ax, task in zip(axes.flat, tasks):
         d = fin[fin.task == task]
         sns.barplot(d, x=by, y="final", order=order, errorbar=None, ax=ax, color="#9ecae1")
         rng = np.random.default_rng(0)  # the dots' jitter is seeded: the same runs draw the same figure

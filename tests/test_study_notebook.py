@@ -1,0 +1,41 @@
+"nbs/30_walker_cpubench.ipynb end to end on a synthetic run store: every section renders, with the right sample sizes."
+import os
+from pathlib import Path
+import nbformat
+from nbclient import NotebookClient
+from study_fixture import make_study, ROOT
+
+def run_study(results: Path) -> str:
+    "Execute the study notebook on `results` (as nbdev-test does: IN_TEST, so no figure is written); its text outputs."
+    nb = nbformat.read(ROOT / "nbs" / "30_walker_cpubench.ipynb", as_version=4)
+    env = {"IN_TEST": "1", "EUCLID_RESULTS": str(results)}
+    old = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)
+    try: NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT / "nbs")}}).execute()
+    finally:
+        for k, v in old.items():
+            if v is None: os.environ.pop(k, None)
+            else: os.environ[k] = v
+    out = []
+    for c in nb.cells:
+        for o in c.get("outputs", []):
+            assert o.output_type != "error", f"{o.ename}: {o.evalue}"
+            out.append(o.get("text", "") + "".join(o.get("data", {}).get("text/plain", "")))
+    return "\n".join(out)
+
+def test_every_section_renders_from_a_full_study(tmp_path):
+    assert make_study(tmp_path, seeds=5) == 216
+    before = sorted((ROOT / "figures").iterdir())
+    text = run_study(tmp_path)
+    assert "not run yet" not in text
+    assert "| walker_flip | " in text and "(n=5) | " in text and "(n=3) |" in text  # 5 seeds model-based, 3 DDPG
+    assert "| EUCLID (disagreement) | " in text and "5 x 4 |" in text and "3 x 4 |" in text  # the rliable table
+    assert "holds" in text  # EUCLID's made-up returns beat DDPG's by far
+    assert "full reuse minus fresh encoder" in text and "100k minus 20k PT frames" in text
+    assert sorted((ROOT / "figures").iterdir()) == before  # IN_TEST: no tracked figure rewritten
+
+def test_a_study_in_progress_says_what_is_missing(tmp_path):
+    make_study(tmp_path, seeds=1)  # one seed of everything: sections render, claims are inconclusive
+    text = run_study(tmp_path)
+    assert "inconclusive (n = 1 vs 1: too few seeds)" in text
+    assert "1 seeds x 4 tasks" in text
