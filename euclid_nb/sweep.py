@@ -17,8 +17,8 @@ try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
 # %% auto #0
-__all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'threads_per_run', 'command', 'sweep',
-           'adopt']
+__all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'select_runs', 'threads_per_run', 'command',
+           'sweep', 'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
 COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set", "stage"}  # stage: a label for reports, runs nothing
@@ -206,6 +206,23 @@ def load_manifest(path, # a TOML manifest, e.g. experiments/smoke.toml
             if r not in order: order.append(r)
     return Manifest(exp, path, order)
 
+# %% ../nbs/17_sweep.ipynb #359bf73c
+def select_runs(m: Manifest, # from `load_manifest`
+                only: str | None = None, # comma-separated globs of run names (fnmatch), e.g. "pretrain_ddpg_*,finetune_ddpg_*"
+                stage: str | None = None, # a prefix of the runs' `stage` label, e.g. "1"
+               ) -> Manifest:
+    "The runs of `m` that match `only` and `stage`, each with the pre-training it starts from, in the manifest's order."
+    from fnmatch import fnmatchcase
+    globs = [g.strip() for g in (only or "").split(",") if g.strip()]
+    keep = {r.name for r in m.runs if (not globs or any(fnmatchcase(r.name, g) for g in globs))
+            and (stage is None or str(r.spec.get("stage", "")).startswith(stage))}
+    if not keep:
+        stages = sorted({str(r.spec["stage"]) for r in m.runs if r.spec.get("stage")})
+        raise ConfigError(f"{m.path}: no run matches" + (f" --only {only}" if only else "") + (f" --stage {stage}" if stage is not None else "")
+                          + f" ({len(m.runs)} runs, e.g. {', '.join(r.name for r in m.runs[:3])}" + (f"; stages: {'; '.join(stages)}" if stages else "") + ")")
+    keep |= {r.after for r in m.runs if r.name in keep and r.after}
+    return Manifest(m.id, m.path, [r for r in m.runs if r.name in keep])
+
 # %% ../nbs/17_sweep.ipynb #3cb1672e
 def threads_per_run(workers: int, # runs at a time
                     cores: int | None = None, # default: the cores this process may use
@@ -321,11 +338,13 @@ def sweep(manifest, # path of a TOML manifest
           retries: int = 2, # restarts of a failed or killed run, each resuming from its checkpoint
           dry_run: bool = False, # print the commands in order instead of running them
           address: str | None = None, # ray: the cluster to join (default: a local Ray started for the sweep)
+          only: str | None = None, # only the runs whose names match these comma-separated globs (`select_runs`)
+          stage: str | None = None, # only the runs whose stage label starts with this
          ) -> dict:
     "Run a manifest's runs; a dict run name -> done | skipped | failed | blocked."
     if backend not in ("local", "ray"): raise ConfigError(f"--backend {backend!r}: local or ray")
     if address and backend != "ray": raise ConfigError(f"--address {address}: only with --backend ray")
-    m = load_manifest(manifest, Path(root).absolute() if backend == "ray" else root)  # a Ray task's cwd is not ours
+    m = select_runs(load_manifest(manifest, Path(root).absolute() if backend == "ray" else root), only, stage)  # a Ray task's cwd is not ours
     asked = workers
     workers = workers or threads_per_run(1)
     t = threads_per_run(workers)

@@ -99,3 +99,12 @@ def test_bad_manifest_from_the_shell_has_no_traceback(tmp_path):
     r = sweep(m, "--root", tmp_path)
     assert r.returncode == 2 and BAD[0][1] in r.stderr and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
 
+
+
+def test_only_and_stage_select_part_of_a_manifest(tmp_path):
+    r = sweep(SMOKE, "--root", tmp_path, "--dry-run", "--only", "finetune_*")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert len(lines) == 2 and " pretrain " in lines[0] and " finetune " in lines[1]  # with the pre-training it starts from
+    bad = sweep(SMOKE, "--root", tmp_path, "--dry-run", "--stage", "9")
+    assert bad.returncode == 2 and "no run matches --stage 9" in bad.stderr and "Traceback" not in bad.stderr
