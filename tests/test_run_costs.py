@@ -56,6 +56,10 @@ def test_plan_prices_each_stage_and_kind(tmp_path):
     hours = [20000 / 10 / 3600, 12000 / 4 / 3600, 12000 / 2 / 3600]
     assert p.core_hours.tolist() == pytest.approx([round(h, 1) for h in hours])
     assert p.machine_hours_so_far.iloc[-1] == pytest.approx(round(sum(hours) / 2, 1))
+    assert p.core_hours_left.tolist() == p.core_hours.tolist()  # nothing of this manifest finished yet
+    fake_run(tmp_path / "results" / "costs" / "pt_s0", {"method": "euclid", "mode": "pretrain", "model": {"num_heads": 1}}, 10000, 1000.0)
+    q = run_costs.plan(m, root, workers=2)
+    assert q.done.tolist() == [1, 0, 0] and q.core_hours_left.iloc[0] == pytest.approx(round(10000 / 10 / 3600, 1))
 
 def test_plan_says_when_no_run_of_a_kind_exists(tmp_path):
     m = tmp_path / "costs.toml"; m.write_text(MANIFEST)

@@ -17,7 +17,8 @@ wall-clock rate of the finished runs of its kind (cpu profile, fp32, one thread 
 wall seconds once the run learns, evaluations, head selection and snapshots included (`wall_rate`). A kind with no
 finished run is priced at the nearest kind (same method, mode and heads, then same method and mode), and says so.
 Zero-shot runs (every head on every task, planning only) are priced at the fine-tuning rate, an over-estimate.
-Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go.
+Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
+`core_hours_left` leaves out the finished runs.
 """
 import argparse, json
 from pathlib import Path
@@ -113,11 +114,13 @@ def plan(manifest, root="results", workers: int = 2) -> pd.DataFrame:
             rate, how = _price(r, k)
             rows[key] = {"stage": key[0], "kind": f"{k['method']} {k['mode']} {k['explore'] or '-'}" + (f" H={k['heads']}" if k["heads"] != "-" else "")
                          + (" separate" if k["separate"] else ""), "runs": 0, "done": 0, "frames": 0, "wall_fps": rate, "rate_from": how}
-        g = rows[key]; g["runs"] += 1; g["frames"] += frames; g["done"] += (run.out / "done.json").exists()
+        g = rows[key]; done = (run.out / "done.json").exists()
+        g["runs"] += 1; g["frames"] += frames; g["done"] += done; g["frames_left"] = g.get("frames_left", 0) + (0 if done else frames)
     out = pd.DataFrame(rows.values())
     out["core_hours"] = out.frames / out.wall_fps / 3600
+    out["core_hours_left"] = out.pop("frames_left") / out.wall_fps / 3600
     out["machine_hours_so_far"] = out.core_hours.cumsum() / workers
-    return out.round({"wall_fps": 1, "core_hours": 1, "machine_hours_so_far": 1})
+    return out.round({"wall_fps": 1, "core_hours": 1, "core_hours_left": 1, "machine_hours_so_far": 1})
 
 def _markdown(df: pd.DataFrame) -> str:
     cells = lambda row: "| " + " | ".join("" if pd.isna(v) else str(v) for v in row) + " |"
@@ -135,6 +138,7 @@ if __name__ == "__main__":
         p = plan(a.plan, a.root, a.workers)
         print(_markdown(p) if a.markdown else p.to_string(index=False))
         print(f"\n{p.runs.sum()} runs ({p.done.sum()} finished), {p.core_hours.sum():.1f} core-hours, "
-              f"{p.core_hours.sum() / a.workers:.1f} hours of this machine at {a.workers} runs at a time")
+              f"{p.core_hours.sum() / a.workers:.1f} hours of this machine at {a.workers} runs at a time; "
+              f"left: {p.core_hours_left.sum() / a.workers:.1f} hours")
     else:
         print(costs(a.root, a.experiments.split(",") if a.experiments else None).to_string(index=False))
