@@ -152,11 +152,9 @@ def compare(a, # the method's value per seed
     rng = np.random.default_rng(seed)
     d = rng.choice(a, size=(n_boot, a.size)).mean(1) - rng.choice(b, size=(n_boot, b.size)).mean(1)
     lo, hi = (float(x) for x in np.quantile(d, [0.025, 0.975]))
-    if min(a.size, b.size) < 3: verdict = f"inconclusive (n = {a.size} vs {b.size}: too few seeds)"
-    elif lo > 0: verdict = "holds"
-    elif hi < 0: verdict = "does not hold"
-    else: verdict = "inconclusive at this budget"
-    return {"diff": float(a.mean() - b.mean()), "low": lo, "high": hi, "n_a": int(a.size), "n_b": int(b.size), "verdict": verdict}
+    from euclid_nb.aggregate import verdict  # one rule for every claim: the interval against 0, at least 3 seeds
+    return {"diff": float(a.mean() - b.mean()), "low": lo, "high": hi, "n_a": int(a.size), "n_b": int(b.size),
+            "verdict": verdict(lo, hi, a.size, b.size, null=0)}
 
 # %% ../nbs/12_results.ipynb #4fd567a6
 def plot_curves(df: pd.DataFrame, # from `load_runs`
