@@ -13,7 +13,7 @@ from .config import make_config, resolve_device
 from .nets import resolve_precision
 
 # %% auto #0
-__all__ = ['bench_models', 'tdmpc_code_rates', 'run_bench']
+__all__ = ['TDMPC_PAST_SCHEDULES', 'bench_models', 'tdmpc_code_agent', 'tdmpc_code_rates', 'run_bench']
 
 # %% ../nbs/15_bench.ipynb #4f838159
 def _rate(fn, seconds: float, warmup: int = 2) -> float:
@@ -72,9 +72,10 @@ def _cuda_calls_are_noops():
     try: yield
     finally: torch.Tensor.cuda, torch.nn.Module.cuda = saved
 
-def tdmpc_code_rates(src, # TD-MPC's `src/` folder (or the checkout holding it)
-                     profile: str = "cpu", seconds: float = 3.0, obs_dim: int = 24, action_dim: int = 6) -> dict:
-    "Updates/s and plans/s of TD-MPC's own `TDMPC` class at `profile`'s sizes (CPU, fp32, as published)."
+@contextlib.contextmanager
+def tdmpc_code_agent(src, # TD-MPC's `src/` folder (or the checkout holding it)
+                     profile: str = "cpu", obs_dim: int = 24, action_dim: int = 6):
+    "TD-MPC's own `TDMPC` agent at `profile`'s sizes (CPU, fp32, as published), a 10-episode random buffer and an observation."
     src = Path(src); src = src / "src" if (src / "src" / "algorithm").is_dir() else src
     if not (src / "algorithm" / "tdmpc.py").is_file():
         raise ValueError(f"{src}: not TD-MPC's code (expected algorithm/tdmpc.py; fetch github.com/nicklashansen/tdmpc)")
@@ -100,13 +101,20 @@ def tdmpc_code_rates(src, # TD-MPC's `src/` folder (or the checkout holding it)
                     ep += (g.standard_normal(obs_dim).astype(np.float32), torch.from_numpy(g.uniform(-1, 1, action_dim).astype(np.float32)),
                            0.1, i == tc.episode_length - 1)
                 buf += ep
-            step = 10**6  # past its schedules: horizon 5, std min_std
-            upd = _rate(lambda: agent.update(buf, step), seconds)
-            obs = g.standard_normal(obs_dim).astype(np.float32)
-            plan = _rate(lambda: agent.plan(obs, eval_mode=False, step=step, t0=False), seconds)
+            yield agent, buf, g.standard_normal(obs_dim).astype(np.float32)
     finally:
         sys.path.remove(str(src))
         for name in [k for k in sys.modules if k == "algorithm" or k.startswith("algorithm.")]: del sys.modules[name]
+
+TDMPC_PAST_SCHEDULES = 10**6  # a step past TD-MPC's schedules: horizon 5, std min_std
+
+def tdmpc_code_rates(src, # TD-MPC's `src/` folder (or the checkout holding it)
+                     profile: str = "cpu", seconds: float = 3.0, obs_dim: int = 24, action_dim: int = 6) -> dict:
+    "Updates/s and plans/s of TD-MPC's own `TDMPC` class at `profile`'s sizes (CPU, fp32, as published)."
+    step = TDMPC_PAST_SCHEDULES
+    with tdmpc_code_agent(src, profile, obs_dim, action_dim) as (agent, buf, obs):
+        upd = _rate(lambda: agent.update(buf, step), seconds)
+        plan = _rate(lambda: agent.plan(obs, eval_mode=False, step=step, t0=False), seconds)
     return {"profile": profile, "code": "tdmpc", "updates_per_s": round(upd, 2), "decisions_per_s": round(plan, 2)}
 
 # %% ../nbs/15_bench.ipynb #3f6f95ed
