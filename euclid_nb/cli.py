@@ -4,7 +4,7 @@
 
 # %% ../nbs/14_cli.ipynb #3b7e562d
 from __future__ import annotations
-import argparse, json, math, sys
+import argparse, json, math, os, sys
 from pathlib import Path
 from .config import ConfigError, make_config, override, PROFILES, EXPLORE_METHODS
 
@@ -154,7 +154,7 @@ def _command(args):
     print(f"done: {out}")
 
 def main(argv=None):
-    "Entry point of the `euclid` command: exit 0 done, 2 bad input, 1 a failure such as a full disk, 130/143 interrupted."
+    "Entry point of the `euclid` command: exit 0 done, 2 bad input, 1 a failure such as a full disk, 130/143 interrupted, 141 output closed."
     from euclid_nb.rundir import RunError, handle_sigterm, Terminated
     args = parser().parse_args(argv)
     handle_sigterm()
@@ -167,6 +167,8 @@ def main(argv=None):
         print("euclid: " + ("terminated" if isinstance(e, Terminated) else "interrupted") + "; rerun the same command to resume",
               file=sys.stderr)
         sys.exit(143 if isinstance(e, Terminated) else 130)
+    except BrokenPipeError:  # the reader of our output went away (`euclid sweep --dry-run | head`): stop quietly, as `yes | head` does
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno()); sys.exit(141)
 
 # %% ../nbs/14_cli.ipynb #67a68ece
 if __name__ == "__main__" and getattr(globals().get("__spec__"), "name", "") == "euclid_nb.cli": main()  # python -m euclid_nb.cli

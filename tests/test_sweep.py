@@ -108,3 +108,11 @@ def test_only_and_stage_select_part_of_a_manifest(tmp_path):
     assert len(lines) == 2 and " pretrain " in lines[0] and " finetune " in lines[1]  # with the pre-training it starts from
     bad = sweep(SMOKE, "--root", tmp_path, "--dry-run", "--stage", "9")
     assert bad.returncode == 2 and "no run matches --stage 9" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_dry_run_into_a_closed_pipe_stops_quietly(tmp_path):
+    "`euclid sweep --dry-run | head`: when the reader has gone, exit 141 as `yes | head` does, with no traceback."
+    p = sweep(ROOT / "experiments" / "walker_cpubench.toml", "--root", tmp_path, "--dry-run", wait=False)
+    p.stdout.close()  # the reader goes before the first line is written (imports take longer than this)
+    err = p.stderr.read(); p.wait(timeout=60)
+    assert p.returncode == 141 and "Traceback" not in err and "BrokenPipeError" not in err, (p.returncode, err)
