@@ -9,16 +9,18 @@ from __future__ import annotations
 import itertools, json, os, re, shlex, signal, subprocess, sys, time
 from collections import Counter
 from dataclasses import dataclass
+from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import ConfigError, make_config
+from .costs import rates, seconds_left
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
 # %% auto #0
 __all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'select_runs', 'threads_per_run', 'command',
-           'sweep', 'adopt']
+           'parse_deadline', 'sweep', 'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
 COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set", "stage"}  # stage: a label for reports, runs nothing
@@ -277,6 +279,8 @@ class _Pool:
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int):
         self.m, self.workers, self.retries, self.threads = m, workers, retries, threads
         self.status, self.why, self.tries, self.procs = {}, {}, Counter(), {}
+        self.deadline, self.rates, self.held = None, None, {}  # `--deadline`: start only runs that can end before it (`euclid_nb.costs`)
+        self.margin_s = 60  # what a run's start and its last checkpoint add to the estimate, besides 10%
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
@@ -303,6 +307,18 @@ class _Pool:
                 self.say(f"failed {name}: {self.why[name]}; retrying (resumes from its checkpoint)"); queue.insert(0, r)
             else: self.status[name] = "failed"; self.say(f"failed {name}: {self.why[name]} after {self.tries[name]} attempt(s)")
 
+    def fits(self, r: Run) -> bool:
+        "Without a deadline, always; with one: `r` is expected to end before it (the rate of finished runs of its kind, +10% and `margin_s`)."
+        if self.deadline is None: return True
+        parent = next((x for x in self.m.runs if x.name == r.after), None)
+        need, left = seconds_left(r, self.rates, parent), self.deadline - time.time()
+        if need == need and need * 1.1 + self.margin_s <= left: return True
+        if r.name not in self.held:  # say it once
+            self.held[r.name] = ("no finished run of its kind to say how long it takes" if need != need else
+                                 f"needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min left before the deadline")
+            self.say(f"hold   {r.name}: {self.held[r.name]}")
+        return False
+
     def stop(self, sig):
         "Send `sig` to every run and wait for it to end (SIGKILL after 60 s)."
         for p, *_ in self.procs.values(): p.send_signal(sig)
@@ -316,14 +332,24 @@ class _Pool:
         queue = list(todo)
         try:
             while queue or self.procs:
+                self.reap(queue)
+                if self.deadline is not None and time.time() >= self.deadline and self.procs:
+                    self.say(f"deadline reached: stopping {len(self.procs)} run(s); each resumes from its checkpoint")
+                    for name in self.procs: self.status[name], self.why[name] = "left", "stopped at the deadline"
+                    self.stop(signal.SIGTERM)
                 for r in list(queue):
                     if len(self.procs) >= self.workers: break
                     dep = self.status.get(r.after, "waiting") if r.after else "done"
                     if dep in ("failed", "blocked"):
                         queue.remove(r); self.status[r.name] = "blocked"; self.why[r.name] = f"its pre-training {r.after} failed"
                         self.say(f"blocked {r.name}: {self.why[r.name]}")
-                    elif dep in ("done", "skipped"): queue.remove(r); self.start(r)
-                self.reap(queue); time.sleep(0.2)
+                    elif dep in ("done", "skipped") and self.fits(r): queue.remove(r); self.start(r)
+                if not self.procs and queue:  # nothing runs and nothing more can start: the rest is for a later sweep
+                    for r in queue:
+                        self.status[r.name] = "left"
+                        self.why[r.name] = self.held.get(r.name) or (f"its pre-training {r.after} did not run" if r.after else "did not start")
+                    break
+                if queue or self.procs: time.sleep(0.2)
         except KeyboardInterrupt as e:
             term = isinstance(e, Terminated)
             self.stop(signal.SIGTERM if term else signal.SIGINT)
@@ -331,6 +357,22 @@ class _Pool:
                                  code=143 if term else 130) from None
 
 # %% ../nbs/17_sweep.ipynb #f60925fc
+def parse_deadline(s: str, # HH:MM (the next time the clock shows it), an ISO date-time (2026-12-14T06:25) or +DURATION (+90m, +2h, +45s)
+                   now: float | None = None, # seconds since the epoch (default: now)
+                  ) -> float:
+    "`--deadline` as seconds since the epoch; `ConfigError` for anything else, or for a time already past."
+    now = time.time() if now is None else now
+    s = str(s).strip()
+    if m := re.fullmatch(r"\+(\d+(?:\.\d+)?)([smh])", s): return now + float(m[1]) * {"s": 1, "m": 60, "h": 3600}[m[2]]
+    if (m := re.fullmatch(r"(\d{1,2}):(\d{2})", s)) and int(m[1]) < 24 and int(m[2]) < 60:
+        t = time.localtime(now)
+        at = time.mktime((t.tm_year, t.tm_mon, t.tm_mday, int(m[1]), int(m[2]), 0, 0, 0, -1))
+        return at if at > now else at + 86_400  # tomorrow's
+    try: at = datetime.fromisoformat(s).timestamp()
+    except ValueError: raise ConfigError(f"--deadline {s}: give HH:MM, an ISO date-time such as 2026-12-14T06:25, or +DURATION such as +90m") from None
+    if at <= now: raise ConfigError(f"--deadline {s}: that time is already past")
+    return at
+
 def sweep(manifest, # path of a TOML manifest
           backend: str = "local", # local (a process pool) or ray (a Ray cluster, `euclid_nb.sweep_ray`)
           root="runs", # run folders go to root/<id>/<name>
@@ -340,10 +382,12 @@ def sweep(manifest, # path of a TOML manifest
           address: str | None = None, # ray: the cluster to join (default: a local Ray started for the sweep)
           only: str | None = None, # only the runs whose names match these comma-separated globs (`select_runs`)
           stage: str | None = None, # only the runs whose stage label starts with this
+          deadline: str | None = None, # start only runs expected to end before it, stop the rest at it: HH:MM, ISO time, or +90m
          ) -> dict:
-    "Run a manifest's runs; a dict run name -> done | skipped | failed | blocked."
+    "Run a manifest's runs; a dict run name -> done | skipped | failed | blocked | left (for a later sweep: `deadline`)."
     if backend not in ("local", "ray"): raise ConfigError(f"--backend {backend!r}: local or ray")
     if address and backend != "ray": raise ConfigError(f"--address {address}: only with --backend ray")
+    until = parse_deadline(deadline) if deadline is not None else None
     m = select_runs(load_manifest(manifest, Path(root).absolute() if backend == "ray" else root), only, stage)  # a Ray task's cwd is not ours
     asked = workers
     workers = workers or threads_per_run(1)
@@ -354,18 +398,25 @@ def sweep(manifest, # path of a TOML manifest
         return {}
     if backend == "ray":
         from euclid_nb.sweep_ray import ray_pool
-        with ray_pool(m, asked, retries, address) as pool: return _run_all(pool, root)
-    return _run_all(_Pool(m, workers, retries, t), root)
+        with ray_pool(m, asked, retries, address) as pool: return _run_all(pool, root, until)
+    return _run_all(_Pool(m, workers, retries, t), root, until)
 
-def _run_all(pool: _Pool, root) -> dict:
-    "Skip `pool`'s finished runs, run the others, end with the summary; `RunError` (exit 1) if one did not finish."
+def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
+    "Skip `pool`'s finished runs, run the others (those that fit before `deadline`), end with the summary; `RunError` (exit 1) if one failed."
     m, t = pool.m, pool.threads
     pool.say(f"{len(m.runs)} runs, {pool.workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
+    if deadline is not None:
+        pool.deadline, pool.rates = deadline, rates(root)
+        pool.say(f"deadline {time.strftime('%Y-%m-%d %H:%M', time.localtime(deadline))}: starting only runs that end before it, "
+                 f"priced at the rates of {len(pool.rates)} finished runs under {root}")
     for r in m.runs:
         if _finished(r, m.id): pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
     pool.run([r for r in m.runs if r.name not in pool.status])
     n = Counter(pool.status.values())
-    pool.say(f"{len(m.runs)} runs: {n['done']} done, {n['skipped']} finished before, {n['failed']} failed, {n['blocked']} blocked")
+    pool.say(f"{len(m.runs)} runs: {n['done']} done, {n['skipped']} finished before, {n['failed']} failed, {n['blocked']} blocked"
+             + (f", {n['left']} left for a later sweep" if n["left"] else ""))
+    left = [r.name for r in m.runs if pool.status[r.name] == "left"]
+    if left: pool.say(f"  left: {', '.join(left[:8])}{f' and {len(left) - 8} more' if len(left) > 8 else ''}; the same sweep, run again, starts or resumes them")
     bad = [r for r in m.runs if pool.status[r.name] in ("failed", "blocked")]
     for r in bad: pool.say(f"  {pool.status[r.name]} {r.name}: {pool.why[r.name]} (log {r.out}.log)")
     if bad: raise RunError(f"sweep {m.id}: {len(bad)} of {len(m.runs)} runs did not finish; rerun the same sweep to resume them", code=1)

@@ -1,12 +1,11 @@
-"tools/run_costs.py --plan: a manifest priced at the wall-clock rates of finished runs, grouped by stage and kind."
+"`euclid_nb.costs.plan` and tools/run_costs.py --plan: a manifest priced at the wall-clock rates of finished runs, by stage and kind."
 import json, subprocess, sys
 from pathlib import Path
 import pandas as pd
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tools"))
-import run_costs  # noqa: E402
+from euclid_nb.costs import plan
 
 MANIFEST = '''id = "costs"
 profile = "cpu"
@@ -48,7 +47,7 @@ def test_plan_prices_each_stage_and_kind(tmp_path):
     fake_run(root / "c", {"method": "tdmpc", "mode": "scratch"}, 2000, 1000.0)  # 2 frames/s
     fake_run(root / "d", {"method": "tdmpc", "mode": "scratch", "train": {"threads": 2}}, 2000, 1.0)  # two threads: not a rate
     m = tmp_path / "costs.toml"; m.write_text(MANIFEST)
-    p = run_costs.plan(m, root, workers=2)
+    p = plan(m, root, workers=2)
     assert list(p.stage) == ["1: the pre-training and its fine-tuning"] * 2 + ["2: from scratch"]
     assert list(p.kind) == ["euclid pretrain disagreement H=1", "euclid finetune disagreement H=1", "tdmpc scratch -"]  # H from the parent
     assert list(p.runs) == [2, 2, 4] and list(p.frames) == [20000, 12000, 12000]
@@ -58,7 +57,7 @@ def test_plan_prices_each_stage_and_kind(tmp_path):
     assert p.machine_hours_so_far.iloc[-1] == pytest.approx(round(sum(hours) / 2, 1))
     assert p.core_hours_left.tolist() == p.core_hours.tolist()  # nothing of this manifest finished yet
     fake_run(tmp_path / "results" / "costs" / "pt_s0", {"method": "euclid", "mode": "pretrain", "model": {"num_heads": 1}}, 10000, 1000.0)
-    q = run_costs.plan(m, root, workers=2)
+    q = plan(m, root, workers=2)
     assert q.done.tolist() == [1, 0, 0] and q.core_hours_left.iloc[0] == pytest.approx(round(10000 / 10 / 3600, 1))
 
 def test_plan_says_when_no_run_of_a_kind_exists(tmp_path):

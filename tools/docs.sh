@@ -114,7 +114,7 @@ for nb in sorted(NBS.glob("*.ipynb")):
     if name == "index": continue
     title = re.sub(r"^(Experiment|Appendix|Diagnostics): ", "", re.sub(r"[`*]", "", title))  # its nav section says so
     label = f"{num.group(1)} {title[0].upper()}{title[1:]}" if num else title
-    (nav["Experiments"] if num and num.group(1)[0] == "2" else nav["Library"]).append({label: f"{name}.ipynb"})
+    (nav["Experiments"] if num and int(re.match(r"\d+", num.group(1))[0]) >= 20 else nav["Library"]).append({label: f"{name}.ipynb"})  # 20 on: experiments
 for f in ("about.md", "extra.css"): shutil.copy(ROOT / "docs" / f, DOCS / f)
 shutil.rmtree(SRC / "overrides", ignore_errors=True); shutil.copytree(ROOT / "docs" / "overrides", SRC / "overrides")
 if (NBS / "llms.txt").exists(): shutil.copy(NBS / "llms.txt", DOCS / "llms.txt")
