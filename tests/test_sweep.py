@@ -116,3 +116,10 @@ def test_dry_run_into_a_closed_pipe_stops_quietly(tmp_path):
     p.stdout.close()  # the reader goes before the first line is written (imports take longer than this)
     err = p.stderr.read(); p.wait(timeout=60)
     assert p.returncode == 141 and "Traceback" not in err and "BrokenPipeError" not in err, (p.returncode, err)
+
+
+def test_bad_deadline_is_one_line_and_exit_2(tmp_path):
+    for bad, says in (("6pm", "give HH:MM"), ("2020-01-01T00:00", "already past")):
+        r = sweep(SMOKE, "--root", tmp_path, "--deadline", bad)
+        assert r.returncode == 2 and says in r.stderr and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
+    assert not (tmp_path / "smoke").exists()  # nothing ran
