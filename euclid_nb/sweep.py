@@ -279,7 +279,7 @@ class _Pool:
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int):
         self.m, self.workers, self.retries, self.threads = m, workers, retries, threads
         self.status, self.why, self.tries, self.procs = {}, {}, Counter(), {}
-        self.deadline, self.rates, self.held = None, None, {}  # `--deadline`: start only runs that can end before it (`euclid_nb.costs`)
+        self.deadline, self.rates, self.held, self.need = None, None, {}, {}  # `--deadline`: start only runs that end before it
         self.margin_s = 60  # what a run's start and its last checkpoint add to the estimate, besides 10%
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
@@ -304,14 +304,15 @@ class _Pool:
             if rc == 0 and _done(r): self.status[name] = "done"; self.say(f"done   {name} in {time.time() - t0:.0f}s"); continue
             self.why[name] = _why(rc)
             if rc != 2 and self.tries[name] <= self.retries:
-                self.say(f"failed {name}: {self.why[name]}; retrying (resumes from its checkpoint)"); queue.insert(0, r)
+                self.say(f"failed {name}: {self.why[name]}; retrying (resumes from its checkpoint)"); queue.insert(0, r); self.need.pop(name, None)
             else: self.status[name] = "failed"; self.say(f"failed {name}: {self.why[name]} after {self.tries[name]} attempt(s)")
 
     def fits(self, r: Run) -> bool:
         "Without a deadline, always; with one: `r` is expected to end before it (the rate of finished runs of its kind, +10% and `margin_s`)."
         if self.deadline is None: return True
-        parent = next((x for x in self.m.runs if x.name == r.after), None)
-        need, left = seconds_left(r, self.rates, parent), self.deadline - time.time()
+        if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
+            self.need[r.name] = seconds_left(r, self.rates, next((x for x in self.m.runs if x.name == r.after), None))
+        need, left = self.need[r.name], self.deadline - time.time()
         if need == need and need * 1.1 + self.margin_s <= left: return True
         if r.name not in self.held:  # say it once
             self.held[r.name] = ("no finished run of its kind to say how long it takes" if need != need else
