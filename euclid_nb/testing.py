@@ -6,7 +6,7 @@ and a toy world model for the planner."""
 # %% auto #0
 __all__ = ['REWARD_CHECKS', 'tol_gauss_above', 'tol_linear_above', 'fresh_data', 'walker_flip_formula', 'quadruped_formula',
            'jaco_formula', 'kick_walker', 'kick_quadruped', 'kick_jaco', 'reward_pairs', 'Bandit',
-           'wait_for_checkpoint', 'process_alive']
+           'wait_for_checkpoint', 'process_alive', 'fake_finished_run']
 
 # %% ../nbs/08c_testing.ipynb #140b1bf7
 import math, os, time
@@ -126,3 +126,19 @@ def process_alive(pid) -> bool:
     "Is there a process with this pid?"
     try: os.kill(int(pid), 0); return True
     except ProcessLookupError: return False
+
+# %% ../nbs/08c_testing.ipynb #d56419cb
+def fake_finished_run(d: Path, # the folder to make (must not exist)
+                      cfg: dict, # config.json's entries over a cpu-profile, one-thread, 4-head Disagreement default
+                      frames: int, wall_s: float, # done.json's
+                      evals: list | None = None, # eval.csv's rows: [frame, episode_return, wall_s]
+                     ) -> Path:
+    "A finished run folder of known speed: config.json, done.json and, when `evals` is given, eval.csv."
+    import json, pandas as pd
+    d = Path(d); d.mkdir(parents=True)
+    base = {"profile": "cpu", "seed": 0, "train": {"threads": 1, "seed_frames": 1000}, "model": {"num_heads": 4},
+            "explore": {"method": "disagreement"}}
+    (d / "config.json").write_text(json.dumps({**base, **cfg}))
+    (d / "done.json").write_text(json.dumps({"frames": frames, "wall_s": wall_s}))
+    if evals: pd.DataFrame(evals, columns=["frame", "episode_return", "wall_s"]).to_csv(d / "eval.csv", index=False)
+    return d

@@ -6,6 +6,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 from euclid_nb.costs import plan
+from euclid_nb.testing import fake_finished_run as fake_run  # shared with nbs/17b_costs.ipynb
 
 MANIFEST = '''id = "costs"
 profile = "cpu"
@@ -29,14 +30,6 @@ command = "train"
 task = ["walker_stand", "walker_walk"]
 frames = 3000
 '''
-
-def fake_run(d: Path, cfg: dict, frames: int, wall_s: float, evals=None):
-    "A finished run folder: config.json, done.json and, for a learning run, eval.csv with wall_s."
-    d.mkdir(parents=True)
-    base = {"profile": "cpu", "seed": 0, "train": {"threads": 1, "seed_frames": 1000}, "model": {"num_heads": 4}, "explore": {"method": "disagreement"}}
-    (d / "config.json").write_text(json.dumps({**base, **cfg}))
-    (d / "done.json").write_text(json.dumps({"frames": frames, "wall_s": wall_s}))
-    if evals: pd.DataFrame(evals, columns=["frame", "episode_return", "wall_s"]).to_csv(d / "eval.csv", index=False)
 
 def test_plan_prices_each_stage_and_kind(tmp_path):
     root = tmp_path / "results"
