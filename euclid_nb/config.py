@@ -28,7 +28,7 @@ class ModelConfig:
     latent_dim_humanoid: int = 100
     enc_dim: int = 256  # encoder hidden width
     mlp_dim: int = 1024  # hidden width of dynamics, reward, Q and policy (TD-MPC: 512)
-    num_heads: int = 4  # H prediction heads; 1 is "EUCLID w/o MCL"
+    num_heads: int = 4  # H prediction heads; 1, with pretrain.alpha=0 (no other head's policy to differ from), is "EUCLID w/o MCL"
     shared_backbone: bool = True  # False: H fully separate dynamics models (RQ4(b))
     shared_layers: int = 2  # hidden layers of the dynamics MLP in the shared backbone (0-2); the heads hold the rest
     batch_size: int = 1024
