@@ -6,7 +6,7 @@ ones resumed or retried, never dropped."""
 
 # %% ../nbs/17_sweep.ipynb #ee9c5a64
 from __future__ import annotations
-import itertools, json, os, re, shlex, signal, subprocess, sys, time
+import itertools, json, math, os, re, shlex, signal, subprocess, sys, time
 from collections import Counter
 from dataclasses import dataclass
 from datetime import datetime
@@ -280,6 +280,7 @@ class _Pool:
         self.m, self.workers, self.retries, self.threads = m, workers, retries, threads
         self.status, self.why, self.tries, self.procs = {}, {}, Counter(), {}
         self.deadline, self.rates, self.held, self.need = None, None, {}, {}  # `--deadline`: start only runs that end before it
+        self.by_name = {x.name: x for x in m.runs}  # a run's parent, for its kind
         self.margin_s = 60  # what a run's start and its last checkpoint add to the estimate, besides 10%
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
@@ -311,11 +312,11 @@ class _Pool:
         "Without a deadline, always; with one: `r` is expected to end before it (the rate of finished runs of its kind, +10% and `margin_s`)."
         if self.deadline is None: return True
         if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
-            self.need[r.name] = seconds_left(r, self.rates, next((x for x in self.m.runs if x.name == r.after), None))
+            self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
         need, left = self.need[r.name], self.deadline - time.time()
-        if need == need and need * 1.1 + self.margin_s <= left: return True
+        if not math.isnan(need) and need * 1.1 + self.margin_s <= left: return True
         if r.name not in self.held:  # say it once
-            self.held[r.name] = ("no finished run of its kind to say how long it takes" if need != need else
+            self.held[r.name] = ("no finished run of its kind to say how long it takes" if math.isnan(need) else
                                  f"needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min left before the deadline")
             self.say(f"hold   {r.name}: {self.held[r.name]}")
         return False
