@@ -5,7 +5,7 @@ zero-shot head selection, fine-tuning), on the shared TOLD, planner, diversity a
 
 # %% ../nbs/09_agent.ipynb #7195b700
 from __future__ import annotations
-import copy
+import copy, warnings
 import numpy as np
 import torch
 from fastcore.basics import patch
@@ -20,12 +20,19 @@ from .loop_agent import LoopAgent, check_mode, select_head
 from .snapshot import make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
-__all__ = ['REUSABLE', 'pretrain_policy_std', 'latent_dim_for', 'Agent', 'phase_at', 'finetune_agent']
+__all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'Agent', 'phase_at', 'finetune_agent']
 
 # %% ../nbs/09_agent.ipynb #1c8956c4
 def pretrain_policy_std(cfg: Config) -> float:
     "The std of the policies' Gaussian in pre-training (`pretrain.policy_std`, 0: `model.policy_noise`)."
     return cfg.pretrain.policy_std or cfg.model.policy_noise
+
+def single_head_diversity(cfg: Config) -> str | None:
+    "Why a pre-training config with one head and the diversity term on is probably not what was meant, or None."
+    pt = cfg.pretrain
+    if cfg.method != "euclid" or cfg.model.num_heads != 1 or pt.alpha <= 0 or pt.phase_policy != "start": return None
+    return (f"model.num_heads=1 with pretrain.alpha={pt.alpha}: the one policy is pushed away from its own initial copy "
+            "all pre-training long (Algorithm 1 read literally); EUCLID w/o MCL is model.num_heads=1 with pretrain.alpha=0")
 
 def latent_dim_for(cfg: Config, domain: str) -> int:
     "EUCLID's latent size: 50, humanoid 100 (Table 5)."
@@ -52,6 +59,7 @@ class Agent(LoopAgent):
         self.learner = TOLDLearner(self.model, m, lr=lr, precision=self.precision)
         self.planner = Planner(cfg.planner, action_dim, gamma=m.gamma, policy_std=m.policy_noise,
                                precision=resolve_precision(cfg.planner.precision, device))
+        if mode == "pretrain" and (why := single_head_diversity(cfg)): warnings.warn(why, stacklevel=2)
         if mode == "pretrain":  # the policies' optimisation follows URLB's DDPG (noise std 0.2) and meets the diversity term at scale
             self.learner.policy_std = pretrain_policy_std(cfg)
             if cfg.pretrain.q_scale == "running": self.learner.q_scale = RunningScale(cfg.pretrain.q_scale_tau)

@@ -4,7 +4,7 @@
 
 # %% ../nbs/14_cli.ipynb #3b7e562d
 from __future__ import annotations
-import argparse, json, math, os, sys
+import argparse, json, math, os, sys, warnings
 from pathlib import Path
 from .config import ConfigError, make_config, override, PROFILES, EXPLORE_METHODS
 
@@ -155,11 +155,16 @@ def _command(args):
     out = run(cfg, args.out, mode=mode, snapshot=getattr(args, "snapshot", None), progress=not args.no_progress)
     print(f"done: {out}")
 
+def _plain_warning(message, category, filename, lineno, line=None) -> str:
+    "A warning as one line for people (`euclid: warning: ...`), not Python's file, line and source."
+    return f"euclid: warning: {message}\n"
+
 def main(argv=None):
     "Entry point of the `euclid` command: exit 0 done, 2 bad input, 1 a failure such as a full disk, 130/143 interrupted, 141 output closed."
     from euclid_nb.rundir import RunError, handle_sigterm, Terminated
     args = parser().parse_args(argv)
     handle_sigterm()
+    warnings.formatwarning = _plain_warning
     try: _command(args)
     except RunError as e:
         print(f"euclid: {'error: ' if e.code in (1, 2) else ''}{e}", file=sys.stderr); sys.exit(e.code)

@@ -61,3 +61,14 @@ def test_ddpg_from_scratch_uses_action_repeat_1(tmp_path):
 def test_bad_input_is_a_clear_error(tmp_path, args, msg):
     r = euclid(*args, "--profile", "smoke", "--out", str(tmp_path / "x"), check=False)
     assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+def test_one_head_with_diversity_warns_in_one_plain_line(tmp_path):
+    "H = 1 with alpha > 0 (the literal Alg. 1) runs, with one `euclid: warning:` line naming the w/o-MCL setting."
+    r = euclid("pretrain", "--domain", "walker", "--profile", "smoke", "--frames", "200", "--out", str(tmp_path / "pt"),
+               "--set", "model.num_heads=1")
+    warned = [l for l in r.stderr.splitlines() if "warning" in l.lower()]
+    assert warned == [l for l in warned if l.startswith("euclid: warning: model.num_heads=1")] and len(warned) == 1, r.stderr
+    assert "pretrain.alpha=0" in warned[0] and "UserWarning" not in r.stderr
+    r = euclid("pretrain", "--domain", "walker", "--profile", "smoke", "--frames", "200", "--out", str(tmp_path / "nomcl"),
+               "--set", "model.num_heads=1", "--set", "pretrain.alpha=0")
+    assert "warning" not in r.stderr.lower(), r.stderr
