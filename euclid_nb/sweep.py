@@ -282,6 +282,7 @@ class _Pool:
         self.deadline, self.rates, self.held, self.need = None, None, {}, {}  # `--deadline`: start only runs that end before it
         self.by_name = {x.name: x for x in m.runs}  # a run's parent, for its kind
         self.margin_s = 60  # what a run's start and its last checkpoint add to the estimate, besides 10%
+        self.root = None  # the run store that `rates` reads (set with the deadline)
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
@@ -302,11 +303,17 @@ class _Pool:
             rc = p.poll()
             if rc is None: continue
             log.close(); del self.procs[name]
-            if rc == 0 and _done(r): self.status[name] = "done"; self.say(f"done   {name} in {time.time() - t0:.0f}s"); continue
+            if rc == 0 and _done(r):
+                self.status[name] = "done"; self.say(f"done   {name} in {time.time() - t0:.0f}s"); self.reprice(); continue
             self.why[name] = _why(rc)
             if rc != 2 and self.tries[name] <= self.retries:
                 self.say(f"failed {name}: {self.why[name]}; retrying (resumes from its checkpoint)"); queue.insert(0, r); self.need.pop(name, None)
             else: self.status[name] = "failed"; self.say(f"failed {name}: {self.why[name]} after {self.tries[name]} attempt(s)")
+
+    def reprice(self):
+        "With a deadline: read the rates again, now with the run just finished, and price the waiting runs anew."
+        if self.deadline is None or self.root is None: return
+        self.rates, self.need = rates(self.root), {}
 
     def fits(self, r: Run) -> bool:
         "Without a deadline, always; with one: `r` is expected to end before it (the rate of finished runs of its kind, +10% and `margin_s`)."
@@ -408,7 +415,7 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     m, t = pool.m, pool.threads
     pool.say(f"{len(m.runs)} runs, {pool.workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
     if deadline is not None:
-        pool.deadline, pool.rates = deadline, rates(root)
+        pool.deadline, pool.root, pool.rates = deadline, root, rates(root)
         pool.say(f"deadline {time.strftime('%Y-%m-%d %H:%M', time.localtime(deadline))}: starting only runs that end before it, "
                  f"priced at the rates of {len(pool.rates)} finished runs under {root}")
     for r in m.runs:
