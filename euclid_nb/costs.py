@@ -41,8 +41,12 @@ def spec_kind(spec: dict, # a manifest run's values (`Run.spec`): command, agent
 
 # %% ../nbs/17b_costs.ipynb #1fe7d4b0
 def wall_rate(d: Path) -> float | None:
-    "A finished run's wall-clock frames/s once it learns: over its evaluations after the seed frames, or frames / wall_s (done.json)."
+    "A finished run's wall-clock frames/s once it learns: over its evaluations after the seed frames, or frames / wall_s (done.json, zero_shot.json)."
     d, ev = Path(d), Path(d) / "eval.csv"
+    if (zs := d / "zero_shot.json").exists():  # planning only: heads x tasks x episodes x 1000 frames in its wall_s
+        res = json.loads(zs.read_text())
+        frames = sum(len(t["returns"]) for t in res["tasks"].values()) * res["episodes"] * 1000
+        return frames / res["wall_s"] if res.get("wall_s") and frames else None
     if ev.exists() and ev.stat().st_size:
         e = pd.read_csv(ev)
         seed = (json.loads((d / "config.json").read_text()).get("train") or {}).get("seed_frames", 0)
@@ -63,7 +67,7 @@ def rates(root="results", # a run store: every folder below it with a done.json 
     rows = []
     for r in find_runs(root).itertuples():
         d, cfg = Path(r.run), r.config
-        if not (d / "done.json").exists(): continue
+        if not (d / "done.json").exists() and not (d / "zero_shot.json").exists(): continue
         n = (cfg.get("train") or {}).get("threads")
         if threads is not None and n != threads: continue
         if (rate := wall_rate(d)): rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate})
@@ -74,12 +78,14 @@ def price(r: pd.DataFrame, # from `rates`
           kind: dict, # from `spec_kind`
          ) -> tuple[float, str]:
     "(median wall-clock frames/s, where it comes from) for runs of `kind`: the same kind, else the nearest; nan if none."
-    k = {**kind, "mode": "finetune" if kind["mode"] == "zero_shot" else kind["mode"]}
-    same = lambda *keys: r[np.logical_and.reduce([r[c] == k[c] for c in keys])] if len(r) else r
+    same = lambda *keys: r[np.logical_and.reduce([r[c] == kind[c] for c in keys])] if len(r) else r
     base = ("profile", "precision", "compile")
     for keys, how in ((("method", "mode", "explore", "heads", "separate"), "same kind"), (("method", "mode", "heads"), "same method, mode, heads"),
                       (("method", "mode"), "same method and mode")):
         if len(use := same(*base, *keys)): return float(use.wall_fps.median()), f"{how} ({len(use)} run{'s' * (len(use) != 1)})"
+    if kind["mode"] == "zero_shot":  # no zero-shot run yet: a fine-tuning plans the same way and learns too
+        rate, how = price(r, {**kind, "mode": "finetune"})
+        return rate, (f"fine-tuning's rate, an over-estimate: {how}" if not math.isnan(rate) else how)
     return float("nan"), "no finished run"
 
 def run_frames(spec: dict) -> int:
@@ -110,7 +116,7 @@ def plan(manifest, # a TOML manifest
          workers: int = 2, # runs at a time
         ) -> pd.DataFrame:
     "A manifest's runs grouped by stage and kind in the order they go: runs, frames, finished, the rate used, core- and machine-hours."
-    from euclid_nb.sweep import load_manifest
+    from euclid_nb.sweep import load_manifest, _done
     r, rows = rates(root), {}
     runs = load_manifest(manifest, root).runs
     by_name = {x.name: x for x in runs}
@@ -123,7 +129,7 @@ def plan(manifest, # a TOML manifest
             rows[key] = {"stage": key[0], "kind": f"{k['method']} {k['mode'].replace('_', '-')} {k['explore'] or '-'}"
                          + (f" H={k['heads']}" if k["heads"] != "-" else "") + (" separate" if k["separate"] else ""),
                          "runs": 0, "done": 0, "frames": 0, "frames_left": 0, "wall_fps": rate, "rate_from": how}
-        g, frames, done = rows[key], run_frames(run.spec), (run.out / "done.json").exists()
+        g, frames, done = rows[key], run_frames(run.spec), _done(run)
         g["runs"] += 1; g["frames"] += frames; g["done"] += done; g["frames_left"] += 0 if done else frames
     out = pd.DataFrame(rows.values())
     out["core_hours"] = out.frames / out.wall_fps / 3600

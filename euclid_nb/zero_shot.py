@@ -5,7 +5,7 @@ with the CLI command `euclid zero-shot` and the heat map that `figures/` shows."
 
 # %% ../nbs/13_zero_shot.ipynb #0daf32a8
 from __future__ import annotations
-import json
+import json, time
 from pathlib import Path
 import numpy as np
 import pandas as pd
@@ -65,10 +65,12 @@ def run_zero_shot(snapshot, # a pre-training snapshot file
         res = json.loads(f.read_text()) if f.exists() else {"snapshot": snapshot_ref(snapshot, out), "pretrain_frames": snap["frames"],
                                                              "episodes": episodes, "tasks": {}}
         todo = [t for t in tasks if t not in res["tasks"]]
+        clock, before = time.time(), float(res.get("wall_s", 0.0))  # a resumed run adds its time to the earlier tasks'
         for t in tqdm(todo, desc=f"zero-shot s{seed}", unit="task", disable=not progress):
             r = zero_shot_returns(agent, t, cfg, episodes)
             means = [round(m, 3) for m, _ in r]
             res["tasks"][t] = {"returns": means, "stds": [round(s, 3) for _, s in r], "best_head": select_head(means)}
+            res["wall_s"] = round(before + time.time() - clock, 1)  # what prices a zero-shot run (`euclid_nb.costs`)
             atomic_write(f, json.dumps(res, indent=2))
     return res
 
