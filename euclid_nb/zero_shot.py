@@ -5,7 +5,7 @@ with the CLI command `euclid zero-shot` and the heat map that `figures/` shows."
 
 # %% ../nbs/13_zero_shot.ipynb #0daf32a8
 from __future__ import annotations
-import json, time
+import json, sys, time
 from pathlib import Path
 import numpy as np
 import pandas as pd
@@ -66,11 +66,15 @@ def run_zero_shot(snapshot, # a pre-training snapshot file
                                                              "episodes": episodes, "tasks": {}}
         todo = [t for t in tasks if t not in res["tasks"]]
         clock, before = time.time(), float(res.get("wall_s", 0.0))  # a resumed run adds its time to the earlier tasks'
-        for t in tqdm(todo, desc=f"zero-shot s{seed}", unit="task", disable=not progress):
+        on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per task
+        for t in tqdm(todo, desc=f"zero-shot s{seed}", unit="task", disable=not on_terminal):
             r = zero_shot_returns(agent, t, cfg, episodes)
             means = [round(m, 3) for m, _ in r]
             res["tasks"][t] = {"returns": means, "stds": [round(s, 3) for _, s in r], "best_head": select_head(means)}
             res["wall_s"] = round(before + time.time() - clock, 1)  # what prices a zero-shot run (`euclid_nb.costs`)
+            if progress and not on_terminal:
+                print(f"zero-shot s{seed}: {t} returns per head {means}, best head {res['tasks'][t]['best_head']} "
+                      f"({res['wall_s']:.0f} s so far)", file=sys.stderr, flush=True)
             atomic_write(f, json.dumps(res, indent=2))
     return res
 
