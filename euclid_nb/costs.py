@@ -59,7 +59,7 @@ def wall_rate(d: Path) -> float | None:
     if len(t) < 2 or "fps" not in t: return None                                         # their episodes' own rates
     return float(t.frame.iloc[-1] / (t.frame.diff().fillna(t.frame.iloc[0]) / t.fps).sum())
 
-def rates(root="results", # a run store: every folder below it with a done.json counts
+def rates(root="results", # a run store: every folder below it with a done.json (a zero-shot run: its zero_shot.json) counts
           threads: int | None = 1, # only runs made with this many threads (None: all)
          ) -> pd.DataFrame:
     "One row per finished run under `root` made with `threads` threads: its kind (`run_kind`), threads and wall-clock frames/s."
