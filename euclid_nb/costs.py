@@ -116,7 +116,7 @@ def plan(manifest, # a TOML manifest
          workers: int = 2, # runs at a time
         ) -> pd.DataFrame:
     "A manifest's runs grouped by stage and kind in the order they go: runs, frames, finished, the rate used, core- and machine-hours."
-    from euclid_nb.sweep import load_manifest, _done
+    from euclid_nb.sweep import load_manifest, run_done
     r, rows = rates(root), {}
     runs = load_manifest(manifest, root).runs
     by_name = {x.name: x for x in runs}
@@ -129,7 +129,7 @@ def plan(manifest, # a TOML manifest
             rows[key] = {"stage": key[0], "kind": f"{k['method']} {k['mode'].replace('_', '-')} {k['explore'] or '-'}"
                          + (f" H={k['heads']}" if k["heads"] != "-" else "") + (" separate" if k["separate"] else ""),
                          "runs": 0, "done": 0, "frames": 0, "frames_left": 0, "wall_fps": rate, "rate_from": how}
-        g, frames, done = rows[key], run_frames(run.spec), _done(run)
+        g, frames, done = rows[key], run_frames(run.spec), run_done(run)
         g["runs"] += 1; g["frames"] += frames; g["done"] += done; g["frames_left"] += 0 if done else frames
     out = pd.DataFrame(rows.values())
     out["core_hours"] = out.frames / out.wall_fps / 3600

@@ -19,8 +19,8 @@ try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
 # %% auto #0
-__all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'select_runs', 'threads_per_run', 'command',
-           'parse_deadline', 'sweep', 'adopt']
+__all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'select_runs', 'threads_per_run',
+           'run_done', 'command', 'parse_deadline', 'sweep', 'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
 COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set", "stage"}  # stage: a label for reports, runs nothing
@@ -237,7 +237,7 @@ def _threads(run: Run, default: int) -> int:
     try: return int(json.loads((run.out / "config.json").read_text())["train"]["threads"])
     except (OSError, ValueError, KeyError, TypeError): return default
 
-def _done(run: Run) -> bool:
+def run_done(run: Run) -> bool:
     "`run`'s folder holds a finished run: `done.json`, or for a zero-shot run a `zero_shot.json` with all its tasks."
     if run.argv[0] != "zero-shot": return bool(finished(run.out))
     try:
@@ -247,7 +247,7 @@ def _done(run: Run) -> bool:
 
 def _finished(run: Run, exp: str) -> bool:
     "`run` is finished, and by this experiment (another run in its folder is left to the CLI, which refuses it)."
-    try: return _done(run) and json.loads((run.out / "config.json").read_text()).get("experiment") == exp
+    try: return run_done(run) and json.loads((run.out / "config.json").read_text()).get("experiment") == exp
     except (OSError, ValueError, AttributeError): return False
 
 def command(run: Run, threads: int) -> list:
@@ -303,7 +303,7 @@ class _Pool:
             rc = p.poll()
             if rc is None: continue
             log.close(); del self.procs[name]
-            if rc == 0 and _done(r):
+            if rc == 0 and run_done(r):
                 self.status[name] = "done"; self.say(f"done   {name} in {time.time() - t0:.0f}s"); self.reprice(); continue
             self.why[name] = _why(rc)
             if rc != 2 and self.tries[name] <= self.retries:
