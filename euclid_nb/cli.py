@@ -164,7 +164,7 @@ def main(argv=None):
     from euclid_nb.rundir import RunError, handle_sigterm, Terminated
     args = parser().parse_args(argv)
     handle_sigterm()
-    warnings.formatwarning = _plain_warning
+    shown, warnings.formatwarning = warnings.formatwarning, _plain_warning  # restored after: main() may run in-process
     try: _command(args)
     except RunError as e:
         print(f"euclid: {'error: ' if e.code in (1, 2) else ''}{e}", file=sys.stderr); sys.exit(e.code)
@@ -176,6 +176,7 @@ def main(argv=None):
         sys.exit(143 if isinstance(e, Terminated) else 130)
     except BrokenPipeError:  # the reader of our output went away (`euclid sweep --dry-run | head`): stop quietly, as `yes | head` does
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno()); sys.exit(141)
+    finally: warnings.formatwarning = shown
 
 # %% ../nbs/14_cli.ipynb #67a68ece
 if __name__ == "__main__" and getattr(globals().get("__spec__"), "name", "") == "euclid_nb.cli": main()  # python -m euclid_nb.cli
