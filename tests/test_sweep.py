@@ -38,7 +38,7 @@ def test_smoke_manifest_runs_then_skips(tmp_path):
 
 def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
     m = tmp_path / "kill.toml"
-    m.write_text('id = "kill"\nprofile = "smoke"\n[[runs]]\ncommand = "train"\ntask = "walker_stand"\nframes = 1200\n')
+    m.write_text('id = "kill"\nprofile = "smoke"\n[[runs]]\ncommand = "train"\ntask = "walker_stand"\nframes = 2400\n')  # 2400: a loaded machine must not finish the run between a checkpoint and the kill
     runs = tmp_path / "runs"; run_dir, log = runs / "kill" / "tdmpc_walker_stand_s0", runs / "kill" / "tdmpc_walker_stand_s0.log"
     # 1. the run is killed (kill -9) and not retried: reported, exit 1, its checkpoint kept
     p = sweep(m, "--root", runs, "--retries", "0", wait=False)
@@ -63,7 +63,7 @@ def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
     assert (run_dir / "done.json").exists()
     tries = _attempts(log)
     assert len(tries) == 4 and all("frame 0 eval" not in a for a in tries[1:])  # every later attempt resumed, none restarted
-    assert "frame 1200 eval" in tries[3]
+    assert "frame 2400 eval" in tries[3]
 
 def _attempts(log: Path) -> list[str]:
     return log.read_text().split("== sweep ")[1:]
