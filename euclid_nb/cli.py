@@ -148,7 +148,8 @@ def _command(args):
         _check_overrides(args.overrides)
         res = run_zero_shot(args.snapshot, args.tasks.split(",") if args.tasks else None, args.out, profile=args.profile,
                             seed=args.seed, episodes=args.episodes, overrides=tuple(args.overrides), progress=not args.no_progress)
-        for t, r in res["tasks"].items(): print(f"{t}: returns per head {r['returns']}, best head {r['best_head']}")
+        if args.no_progress or sys.stderr.isatty():  # in a log, run_zero_shot has written one line per task already
+            for t, r in res["tasks"].items(): print(f"{t}: returns per head {r['returns']}, best head {r['best_head']}")
         print(f"done: {args.out}"); return
     cfg, mode = build_config(args)
     from euclid_nb.train import run

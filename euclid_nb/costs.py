@@ -10,9 +10,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from .config import ConfigError, make_config
+from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
-__all__ = ['KIND', 'run_kind', 'spec_kind', 'wall_rate', 'rates', 'price', 'run_frames', 'frames_reached', 'seconds_left', 'plan']
+__all__ = ['KIND', 'run_kind', 'spec_kind', 'wall_rate', 'rates', 'price', 'zero_shot_frames', 'run_frames', 'frames_reached',
+           'seconds_left', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -43,9 +45,9 @@ def spec_kind(spec: dict, # a manifest run's values (`Run.spec`): command, agent
 def wall_rate(d: Path) -> float | None:
     "A finished run's wall-clock frames/s once it learns: over its evaluations after the seed frames, or frames / wall_s (done.json, zero_shot.json)."
     d, ev = Path(d), Path(d) / "eval.csv"
-    if (zs := d / "zero_shot.json").exists():  # planning only: heads x tasks x episodes x 1000 frames in its wall_s
+    if (zs := d / "zero_shot.json").exists():  # planning only: `zero_shot_frames` of the tasks it has, in its wall_s
         res = json.loads(zs.read_text())
-        frames = sum(len(t["returns"]) for t in res["tasks"].values()) * res["episodes"] * 1000
+        frames = sum(zero_shot_frames(len(t["returns"]), [name], res["episodes"]) for name, t in res["tasks"].items())
         return frames / res["wall_s"] if res.get("wall_s") and frames else None
     if ev.exists() and ev.stat().st_size:
         e = pd.read_csv(ev)
@@ -88,10 +90,21 @@ def price(r: pd.DataFrame, # from `rates`
         return rate, (f"fine-tuning's rate, an over-estimate: {how}" if not math.isnan(rate) else how)
     return float("nan"), "no finished run"
 
-def run_frames(spec: dict) -> int:
-    "The environment frames a manifest run makes (a zero-shot run: heads x tasks x episodes x 1000)."
-    if spec["command"] == "zero-shot": return 4 * len(spec.get("tasks") or range(4)) * spec.get("episodes", 5) * 1000
-    return int(spec.get("frames") or 0)
+def zero_shot_frames(heads: int, # policies it plans with (a DDPG agent: 1)
+                     tasks, # the tasks it measures
+                     episodes: int, # episodes per head and task
+                    ) -> int:
+    "The environment frames a zero-shot run makes: every head plays `episodes` episodes of every task."
+    return heads * episodes * sum(episode_frames(domain_of(t)) for t in tasks)
+
+def run_frames(spec: dict, # a manifest run's values (`Run.spec`)
+               parent: dict | None = None, # its pre-training's values, for a zero-shot run (its heads)
+              ) -> int:
+    "The environment frames a manifest run makes (a zero-shot run: `zero_shot_frames` with its pre-training's heads)."
+    if spec["command"] != "zero-shot": return int(spec.get("frames") or 0)
+    method = spec.get("agent") or "euclid"
+    heads = make_config(spec.get("profile", "cpu"), *((parent or spec).get("set") or []), method=method).model.num_heads if method == "euclid" else 1
+    return zero_shot_frames(heads, spec.get("tasks") or DOMAINS[spec["domain"]], spec.get("episodes", 5))
 
 def frames_reached(out: Path) -> int:
     "How far an unfinished run got: the last frame in its train.csv when it has a checkpoint to resume from, else 0."
@@ -105,7 +118,7 @@ def seconds_left(run, # a `sweep.Run`
                  parent=None, # its pre-training's `Run`, for a fine-tuning or zero-shot run
                 ) -> float:
     "Wall-clock seconds `run` still needs at the rate of its kind (nan when no finished run prices it)."
-    total = run_frames(run.spec)
+    total = run_frames(run.spec, parent.spec if parent else None)
     left = total if run.spec["command"] == "zero-shot" else max(total - frames_reached(run.out), 0)
     rate, _ = price(r, spec_kind(run.spec, parent.spec if parent else None))
     return left / rate if rate > 0 else float("nan")
@@ -129,7 +142,7 @@ def plan(manifest, # a TOML manifest
             rows[key] = {"stage": key[0], "kind": f"{k['method']} {k['mode'].replace('_', '-')} {k['explore'] or '-'}"
                          + (f" H={k['heads']}" if k["heads"] != "-" else "") + (" separate" if k["separate"] else ""),
                          "runs": 0, "done": 0, "frames": 0, "frames_left": 0, "wall_fps": rate, "rate_from": how}
-        g, frames, done = rows[key], run_frames(run.spec), run_done(run)
+        g, frames, done = rows[key], run_frames(run.spec, parent), run_done(run)
         g["runs"] += 1; g["frames"] += frames; g["done"] += done; g["frames_left"] += 0 if done else frames
     out = pd.DataFrame(rows.values())
     out["core_hours"] = out.frames / out.wall_fps / 3600

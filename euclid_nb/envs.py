@@ -24,8 +24,8 @@ except (ImportError, RuntimeError, AttributeError, OSError):
 
 # %% auto #0
 __all__ = ['DOMAINS', 'TASKS', 'PRETRAIN_TASKS', 'DEFAULT_ACTION_REPEAT', 'EPISODE_TIME', 'EXPERT_SCORES', 'JACO_TARGETS',
-           'domain_of', 'normalized_score', 'WalkerFlip', 'QuadrupedStandJump', 'JacoReach', 'TaskEnv', 'make_env',
-           'bench_envs']
+           'domain_of', 'episode_frames', 'normalized_score', 'WalkerFlip', 'QuadrupedStandJump', 'JacoReach',
+           'TaskEnv', 'make_env', 'bench_envs']
 
 # %% ../nbs/01_envs.ipynb #1b07dbaa
 import numpy as np
@@ -62,6 +62,13 @@ def domain_of(task: str, # a task name such as `walker_flip`
     "The domain of `task` (`walker_flip` -> `walker`); ValueError for an unknown task."
     if task not in TASKS: raise _unknown(task)
     return task.split("_", 1)[0]
+
+def episode_frames(domain: str, # one of `DOMAINS`
+                  ) -> int:
+    "Environment frames in one episode of `domain`: its time limit over its control timestep (walker: 1000)."
+    if domain not in EPISODE_TIME: raise ValueError(f"unknown domain {domain!r}; valid domains: {', '.join(EPISODE_TIME)}")
+    time_limit, dt = EPISODE_TIME[domain]
+    return int(round(time_limit / dt))
 
 # %% ../nbs/01_envs.ipynb #f21a6068
 EXPERT_SCORES = {
@@ -208,8 +215,7 @@ class TaskEnv(dm_env.Environment):
         self.env, self.task_name, self.domain = env, task_name, domain_of(task_name)
         if int(action_repeat) < 1: raise ValueError(f"action_repeat must be >= 1, got {action_repeat!r}")
         self.action_repeat, self.reward_free = int(action_repeat), bool(reward_free)
-        time_limit, dt = EPISODE_TIME[self.domain]
-        self.episode_frames = int(round(time_limit / dt))  # env frames per episode
+        self.episode_frames = episode_frames(self.domain)  # env frames per episode
         self.episode_steps = math.ceil(self.episode_frames / self.action_repeat)  # agent steps per episode
         self.last_task_reward = 0.0  # task reward (summed over the repeat) of the last step, even when reward-free
         self.last_step_frames = 0  # frames the last step ran (< action_repeat only when the episode ended inside it)

@@ -20,7 +20,7 @@ except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
 # %% auto #0
 __all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'select_runs', 'threads_per_run',
-           'run_done', 'command', 'parse_deadline', 'sweep', 'adopt']
+           'done_summary', 'run_done', 'command', 'parse_deadline', 'sweep', 'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
 COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set", "stage"}  # stage: a label for reports, runs nothing
@@ -237,13 +237,19 @@ def _threads(run: Run, default: int) -> int:
     try: return int(json.loads((run.out / "config.json").read_text())["train"]["threads"])
     except (OSError, ValueError, KeyError, TypeError): return default
 
-def run_done(run: Run) -> bool:
-    "`run`'s folder holds a finished run: `done.json`, or for a zero-shot run a `zero_shot.json` with all its tasks."
-    if run.argv[0] != "zero-shot": return bool(finished(run.out))
+def done_summary(out, # a run folder
+                ) -> str | None:
+    "One line on the finished run in `out` (`done.json`: 'N frames, S s'; a `zero_shot.json` with all its tasks: 'N tasks zero-shot, S s'), else None."
+    if (done := finished(out)) is not None: return f"{done.get('frames', '?')} frames, {round(done.get('wall_s') or 0)} s"
     try:
-        cfg, res = (json.loads((run.out / f).read_text()) for f in ("config.json", "zero_shot.json"))
-        return set(cfg["tasks"]) <= set(res["tasks"])
-    except (OSError, ValueError, KeyError, TypeError): return False
+        cfg, res = (json.loads((Path(out) / f).read_text()) for f in ("config.json", "zero_shot.json"))
+        if set(cfg["tasks"]) <= set(res["tasks"]): return f"{len(res['tasks'])} tasks zero-shot, {round(res.get('wall_s') or 0)} s"
+    except (OSError, ValueError, KeyError, TypeError): pass
+    return None
+
+def run_done(run: Run) -> bool:
+    "`run`'s folder holds a finished run (`done_summary`)."
+    return done_summary(run.out) is not None
 
 def _finished(run: Run, exp: str) -> bool:
     "`run` is finished, and by this experiment (another run in its folder is left to the CLI, which refuses it)."

@@ -1,5 +1,5 @@
 "The session tools for long studies: tools/commit_runs.sh commits finished runs one by one; tools/sweep_session.sh refuses bad input."
-import json, os, shutil, subprocess
+import json, os, shutil, subprocess, sys
 from pathlib import Path
 
 TOOLS = Path(__file__).resolve().parents[1] / "tools"
@@ -19,7 +19,8 @@ def test_commit_runs_commits_each_finished_run_with_its_log(tmp_path):
         (runs / name).mkdir(parents=True)
         for f, v in files.items(): (runs / name / f).write_text(json.dumps(v))
     (runs / "pt.log").write_text("pt: frame 100\n")
-    env = {**os.environ, "GIT_AUTHOR_NAME": "t", "GIT_AUTHOR_EMAIL": "t@t", "GIT_COMMITTER_NAME": "t", "GIT_COMMITTER_EMAIL": "t@t"}
+    env = {**os.environ, "GIT_AUTHOR_NAME": "t", "GIT_AUTHOR_EMAIL": "t@t", "GIT_COMMITTER_NAME": "t", "GIT_COMMITTER_EMAIL": "t@t",
+           "PYTHON": sys.executable}  # the interpreter with euclid_nb, whose done_summary decides
     r = subprocess.run(["bash", "tools/commit_runs.sh", "study", "--once"], cwd=repo, capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
     log = git(repo, "log", "--format=%s").splitlines()

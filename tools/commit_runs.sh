@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Commit each finished run of an experiment under results/ (its folder and its .log) as it finishes, one commit a run.
 #   bash tools/commit_runs.sh walker_cpubench          # every 60 s until stopped (Ctrl-C); --once: one pass
-# A run is finished when its folder has done.json, or a zero_shot.json with every task its config.json names.
+# A run is finished when euclid_nb.sweep.done_summary says so: a done.json, or a zero_shot.json with every task its
+# config.json names (the sweep's own rule).
 # Checkpoints and other ignored files stay out (.gitignore). Commits take the lock .git/runs.lock, which anything
 # else committing in the same checkout should take too (flock .git/runs.lock git commit ...).
 set -euo pipefail
@@ -9,22 +10,13 @@ cd "$(dirname "$0")/.."
 exp=${1:?usage: commit_runs.sh EXPERIMENT [--once]}
 once=${2:-}
 [ -d "results/$exp" ] || { echo "commit_runs: no results/$exp" >&2; exit 2; }
-py=python3; [ -x .venv/bin/python ] && py=.venv/bin/python
+py=${PYTHON:-python3}; [ -z "${PYTHON:-}" ] && [ -x .venv/bin/python ] && py=.venv/bin/python  # PYTHON=...: another interpreter
+"$py" -c 'import euclid_nb.sweep' 2>/dev/null || { echo "commit_runs: $py cannot import euclid_nb (run bash tools/setup.sh, or set PYTHON)" >&2; exit 2; }
 lock=$(git rev-parse --git-dir)/runs.lock
 
-finished() {  # prints "N frames, S s" of a finished run folder (a zero-shot run: "N tasks zero-shot, S s"), or nothing
-  "$py" - "$1" <<'EOF'
-import json, sys
-from pathlib import Path
-d = Path(sys.argv[1])
-try:
-    if (d / "done.json").exists():
-        j = json.loads((d / "done.json").read_text()); print(f'{j.get("frames", "?")} frames, {round(j.get("wall_s") or 0)} s')
-    elif (d / "zero_shot.json").exists():
-        cfg, res = (json.loads((d / f).read_text()) for f in ("config.json", "zero_shot.json"))
-        if set(cfg["tasks"]) <= set(res["tasks"]): print(f'{len(res["tasks"])} tasks zero-shot, {round(res.get("wall_s") or 0)} s')
-except (OSError, ValueError, KeyError): pass
-EOF
+finished() {  # prints euclid_nb.sweep.done_summary of a run folder ("N frames, S s", "N tasks zero-shot, S s"), or nothing
+  [ -f "$1/done.json" ] || [ -f "$1/zero_shot.json" ] || return 0  # a run still going: no Python started for it
+  "$py" -c 'import sys; from euclid_nb.sweep import done_summary; print(done_summary(sys.argv[1]) or "")' "$1"
 }
 
 while true; do
