@@ -289,6 +289,7 @@ class _Pool:
         self.by_name = {x.name: x for x in m.runs}  # a run's parent, for its kind
         self.margin_s = 60  # what a run's start and its last checkpoint add to the estimate, besides 10%
         self.root = None  # the run store that `rates` reads (set with the deadline)
+        self.fill_idle, self.filling = False, set()  # `--fill-idle`: head starts in slots no run can use before the deadline
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
@@ -308,7 +309,7 @@ class _Pool:
         for name, (p, log, t0, r) in list(self.procs.items()):
             rc = p.poll()
             if rc is None: continue
-            log.close(); del self.procs[name]
+            log.close(); del self.procs[name]; self.filling.discard(name)
             if rc == 0 and run_done(r):
                 self.status[name] = "done"; self.say(f"done   {name} in {time.time() - t0:.0f}s"); self.reprice(); continue
             self.why[name] = _why(rc)
@@ -334,6 +335,24 @@ class _Pool:
             self.say(f"hold   {r.name}: {self.held[r.name]}")
         return False
 
+    def head_start(self, queue: list):
+        "`fill_idle`: a slot that no waiting run can use before the deadline starts the first held run anyway (stopped at the deadline, it keeps its checkpoint)."
+        for r in queue:
+            if r.name in self.held and (not r.after or self.status.get(r.after) in ("done", "skipped")):
+                queue.remove(r); self.filling.add(r.name); self.start(r)
+                self.say(f"       {r.name} is a head start: it cannot finish before the deadline, a later sweep on this folder resumes it")
+                return
+
+    def give_way(self, queue: list):
+        "Stop a head start (it keeps its checkpoint) so that a run which fits gets its slot; it goes back to the front of `queue`."
+        name = next(iter(self.filling)); self.filling.discard(name)
+        p, log, t0, r = self.procs.pop(name)
+        p.send_signal(signal.SIGTERM)
+        try: p.wait(timeout=60)
+        except subprocess.TimeoutExpired: p.kill(); p.wait()
+        log.close(); self.tries[name] -= 1; self.need.pop(name, None); queue.insert(0, r)
+        self.say(f"pause  {name}: its slot goes to a run that fits; it resumes from its checkpoint")
+
     def stop(self, sig):
         "Send `sig` to every run and wait for it to end (SIGKILL after 60 s)."
         for p, *_ in self.procs.values(): p.send_signal(sig)
@@ -350,15 +369,20 @@ class _Pool:
                 self.reap(queue)
                 if self.deadline is not None and time.time() >= self.deadline and self.procs:
                     self.say(f"deadline reached: stopping {len(self.procs)} run(s); each resumes from its checkpoint")
-                    for name in self.procs: self.status[name], self.why[name] = "left", "stopped at the deadline"
+                    for name in self.procs:
+                        self.status[name], self.why[name] = "left", "head start, stopped at the deadline" if name in self.filling else "stopped at the deadline"
                     self.stop(signal.SIGTERM)
                 for r in list(queue):
-                    if len(self.procs) >= self.workers: break
+                    full = len(self.procs) >= self.workers
+                    if full and not self.filling: break
                     dep = self.status.get(r.after, "waiting") if r.after else "done"
                     if dep in ("failed", "blocked"):
                         queue.remove(r); self.status[r.name] = "blocked"; self.why[r.name] = f"its pre-training {r.after} failed"
                         self.say(f"blocked {r.name}: {self.why[r.name]}")
-                    elif dep in ("done", "skipped") and self.fits(r): queue.remove(r); self.start(r)
+                    elif dep in ("done", "skipped") and self.fits(r):  # full: only a head start's slot is free to take
+                        if full: self.give_way(queue)
+                        queue.remove(r); self.start(r)
+                if self.fill_idle and self.deadline is not None and len(self.procs) < self.workers: self.head_start(queue)
                 if not self.procs and queue:  # nothing runs and nothing more can start: the rest is for a later sweep
                     for r in queue:
                         self.status[r.name] = "left"
@@ -398,11 +422,13 @@ def sweep(manifest, # path of a TOML manifest
           only: str | None = None, # only the runs whose names match these comma-separated globs (`select_runs`)
           stage: str | None = None, # only the runs whose stage label starts with this
           deadline: str | None = None, # start only runs expected to end before it, stop the rest at it: HH:MM, ISO time, or +90m
+          fill_idle: bool = False, # with `deadline`: a slot no run can use starts a held run anyway, as a head start for a later sweep
          ) -> dict:
     "Run a manifest's runs; a dict run name -> done | skipped | failed | blocked | left (for a later sweep: `deadline`)."
     if backend not in ("local", "ray"): raise ConfigError(f"--backend {backend!r}: local or ray")
     if address and backend != "ray": raise ConfigError(f"--address {address}: only with --backend ray")
     until = parse_deadline(deadline) if deadline is not None else None
+    if fill_idle and until is None: raise ConfigError("--fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)")
     m = select_runs(load_manifest(manifest, Path(root).absolute() if backend == "ray" else root), only, stage)  # a Ray task's cwd is not ours
     asked = workers
     workers = workers or threads_per_run(1)
@@ -413,8 +439,9 @@ def sweep(manifest, # path of a TOML manifest
         return {}
     if backend == "ray":
         from euclid_nb.sweep_ray import ray_pool
-        with ray_pool(m, asked, retries, address) as pool: return _run_all(pool, root, until)
-    return _run_all(_Pool(m, workers, retries, t), root, until)
+        with ray_pool(m, asked, retries, address) as pool: pool.fill_idle = fill_idle; return _run_all(pool, root, until)
+    pool = _Pool(m, workers, retries, t); pool.fill_idle = fill_idle
+    return _run_all(pool, root, until)
 
 def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     "Skip `pool`'s finished runs, run the others (those that fit before `deadline`), end with the summary; `RunError` (exit 1) if one failed."

@@ -122,4 +122,6 @@ def test_bad_deadline_is_one_line_and_exit_2(tmp_path):
     for bad, says in (("6pm", "give HH:MM"), ("2020-01-01T00:00", "already past")):
         r = sweep(SMOKE, "--root", tmp_path, "--deadline", bad)
         assert r.returncode == 2 and says in r.stderr and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
+    r = sweep(SMOKE, "--root", tmp_path, "--fill-idle")  # head starts fill the slots a deadline leaves idle: none without one
+    assert r.returncode == 2 and r.stderr.strip() == "euclid: error: --fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)", r.stderr
     assert not (tmp_path / "smoke").exists()  # nothing ran
