@@ -102,8 +102,8 @@ def run_frames(spec: dict, # a manifest run's values (`Run.spec`)
               ) -> int:
     "The environment frames a manifest run makes (a zero-shot run: `zero_shot_frames` with its pre-training's heads)."
     if spec["command"] != "zero-shot": return int(spec.get("frames") or 0)
-    method = spec.get("agent") or "euclid"
-    heads = make_config(spec.get("profile", "cpu"), *((parent or spec).get("set") or []), method=method).model.num_heads if method == "euclid" else 1
+    heads = spec_kind(spec, parent)["heads"]  # the pre-training's model.num_heads; "-" for a DDPG agent, which has one policy
+    heads = 1 if heads == "-" else heads
     return zero_shot_frames(heads, spec.get("tasks") or DOMAINS[spec["domain"]], spec.get("episodes", 5))
 
 def frames_reached(out: Path) -> int:

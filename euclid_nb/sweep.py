@@ -280,6 +280,12 @@ def _popen(argv: list, threads: int, log) -> subprocess.Popen:
                             stdin=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": str(max(threads, 1))},
                             start_new_session=True, preexec_fn=_die_with_parent)
 
+def _end(p, sig=None):
+    "Send `sig` (if any) to a run's process and wait for it to end (SIGKILL after 60 s)."
+    if sig is not None: p.send_signal(sig)
+    try: p.wait(timeout=60)
+    except subprocess.TimeoutExpired: p.kill(); p.wait()
+
 class _Pool:
     "The local backend's state: what runs, what waits, and how each run ended."
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int):
@@ -347,19 +353,14 @@ class _Pool:
         "Stop a head start (it keeps its checkpoint) so that a run which fits gets its slot; it goes back to the front of `queue`."
         name = next(iter(self.filling)); self.filling.discard(name)
         p, log, t0, r = self.procs.pop(name)
-        p.send_signal(signal.SIGTERM)
-        try: p.wait(timeout=60)
-        except subprocess.TimeoutExpired: p.kill(); p.wait()
-        log.close(); self.tries[name] -= 1; self.need.pop(name, None); queue.insert(0, r)
+        _end(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); queue.insert(0, r)
         self.say(f"pause  {name}: its slot goes to a run that fits; it resumes from its checkpoint")
 
     def stop(self, sig):
         "Send `sig` to every run and wait for it to end (SIGKILL after 60 s)."
         for p, *_ in self.procs.values(): p.send_signal(sig)
         for name, (p, log, t0, r) in list(self.procs.items()):
-            try: p.wait(timeout=60)
-            except subprocess.TimeoutExpired: p.kill(); p.wait()
-            log.close(); self.say(f"stopped {name} ({_why(p.returncode)}); the next sweep resumes it")
+            _end(p); log.close(); self.say(f"stopped {name} ({_why(p.returncode)}); the next sweep resumes it")
         self.procs.clear()
 
     def run(self, todo: list):
