@@ -89,6 +89,7 @@ def markdown_table(agg: pd.DataFrame, # from `aggregate_scores`
 def _interval(v, digits: int, n_boot: int, seed: int) -> str:
     from euclid_nb.results import bootstrap_ci
     if len(v) == 0: return "-"
+    if len(v) == 1: return f"{v[0]:.{digits}f} (n=1, no interval)"  # one seed has no spread to resample
     m, lo, hi = bootstrap_ci(v, n_boot, seed=seed)
     return f"{m:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}] (n={len(v)})"
 

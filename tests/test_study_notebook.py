@@ -36,6 +36,8 @@ def test_every_section_renders_from_a_full_study(tmp_path):
 
 def test_a_study_in_progress_says_what_is_missing(tmp_path):
     make_study(tmp_path, seeds=1)  # one seed of everything: sections render, claims are inconclusive
+    (tmp_path / "walker_cpubench" / "finetune_walker_stand_s0" / "done.json").unlink()  # still going: its eval.csv is no result yet
     text = run_study(tmp_path)
     assert "inconclusive (n = 1 vs 1: too few seeds)" in text
     assert "1 seeds x 4 tasks" in text
+    assert "| walker_stand | - | " in text  # EUCLID's cell in Table 1 is empty
