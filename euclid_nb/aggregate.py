@@ -81,7 +81,8 @@ def markdown_table(agg: pd.DataFrame, # from `aggregate_scores`
     lines = ["| method | " + " | ".join(names) + " | runs x tasks |", "|---|" + "---|" * len(names) + "---|"]
     for m, d in agg.groupby("method", sort=False):
         d = d.set_index("metric")
-        cells = [f"{k * d.value[n]:.1f} [{k * d.low[n]:.1f}, {k * d.high[n]:.1f}]" for n in names]
+        one = d.runs.iloc[0] == 1  # one run per task: the resamples cannot vary, so there is no interval to print
+        cells = [f"{k * d.value[n]:.1f} (no interval)" if one else f"{k * d.value[n]:.1f} [{k * d.low[n]:.1f}, {k * d.high[n]:.1f}]" for n in names]
         lines.append(f"| {m} | " + " | ".join(cells) + f" | {d.runs.iloc[0]} x {d.tasks.iloc[0]} |")
     return "\n".join(lines)
 
