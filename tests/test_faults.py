@@ -8,9 +8,6 @@ ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
 EUCLID = [sys.executable, "-c", "from euclid_nb.cli import main; main()"]
 
-def ctrl_c_works():
-    "In a child about to be signalled: SIGINT at its default, so Python raises KeyboardInterrupt on it. A shell ignores SIGINT in what it starts with `&`, and a child inherits that (`nohup bash tools/test.sh &` would otherwise make Ctrl-C a no-op)."
-    signal.signal(signal.SIGINT, signal.SIG_DFL)
 SCRATCH = ["train", "--agent", "tdmpc", "--task", "walker_stand", "--profile", "smoke", "--seed", "1"]
 PRETRAIN = ["pretrain", "--agent", "euclid", "--domain", "walker", "--profile", "smoke", "--seed", "1"]
 VOLATILE = {"wall_s", "fps"}  # wall-clock columns
@@ -76,7 +73,7 @@ def test_kill_then_rerun_equals_uninterrupted(baseline, tmp_path, kind, fault):
 def test_ctrl_c_and_sigterm_say_how_to_resume(baseline, tmp_path, sig, code, word):
     out = tmp_path / "run"
     p = subprocess.Popen([*EUCLID, *SCRATCH, "--out", str(out), "--no-progress", "--frames", "4000"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT, preexec_fn=ctrl_c_works)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT)
     while not (out / "checkpoint.pt").exists() and p.poll() is None: time.sleep(0.05)
     p.send_signal(sig); _, err = p.communicate(timeout=60)
     assert p.returncode == code and f"{word} at frame" in err and "rerun the same command to resume" in err, err
@@ -109,7 +106,7 @@ def test_demo_on_a_fresh_clone_gets_past_its_first_episode(tmp_path):
     train_csv = clone / "runs" / "demo" / "pretrain_walker_s0" / "train.csv"
     for sig, code in ((signal.SIGINT, 130), (signal.SIGTERM, 143)):  # the second start finds the first's leftovers
         p = subprocess.Popen([*EUCLID, "demo", "--no-progress", "--set", "env.episode_frames=40"],  # the clone's code (cwd first)
-                             cwd=clone, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, preexec_fn=ctrl_c_works)
+                             cwd=clone, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
         lock, t0 = train_csv.parent / ".lock", time.time()
         def owns():  # this process holds the folder and has written its first episode's row
             return (lock.exists() and lock.read_text().strip() == str(p.pid) and train_csv.exists()
