@@ -32,6 +32,7 @@ def test_every_section_renders_from_a_full_study(tmp_path):
     assert "| EUCLID (disagreement) | " in text and "5 x 4 |" in text and "3 x 4 |" in text  # the rliable table
     assert "holds" in text  # EUCLID's made-up returns beat DDPG's by far
     assert "full reuse minus fresh encoder" in text and "100k minus 20k PT frames" in text
+    assert text.count("spread over heads / evaluation noise") == 5  # RQ4(a): one line per pre-training run
     assert sorted((ROOT / "figures").iterdir()) == before  # IN_TEST: no tracked figure rewritten
 
 def test_a_study_in_progress_says_what_is_missing(tmp_path):
