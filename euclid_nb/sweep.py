@@ -383,7 +383,8 @@ class _Pool:
                     elif dep in ("done", "skipped") and self.fits(r):  # full: only a head start's slot is free to take
                         if full: self.give_way(queue)
                         queue.remove(r); self.start(r)
-                if self.fill_idle and self.deadline is not None and len(self.procs) < self.workers: self.head_start(queue)
+                if self.fill_idle and self.deadline is not None and len(self.procs) < self.workers and time.time() < self.deadline:
+                    self.head_start(queue)  # not after the deadline: each start would be stopped at once, one held run after another
                 if not self.procs and queue:  # nothing runs and nothing more can start: the rest is for a later sweep
                     for r in queue:
                         self.status[r.name] = "left"
