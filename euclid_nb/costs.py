@@ -14,7 +14,7 @@ from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
 __all__ = ['KIND', 'run_kind', 'spec_kind', 'wall_rate', 'rates', 'price', 'zero_shot_frames', 'run_frames', 'frames_reached',
-           'seconds_left', 'plan']
+           'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -122,6 +122,21 @@ def seconds_left(run, # a `sweep.Run`
     left = total if run.spec["command"] == "zero-shot" else max(total - frames_reached(run.out), 0)
     rate, _ = price(r, spec_kind(run.spec, parent.spec if parent else None))
     return left / rate if rate > 0 else float("nan")
+
+def seconds_to_checkpoint(run, # a `sweep.Run`
+                          r: pd.DataFrame, # from `rates`
+                          parent=None, # its pre-training's `Run`, for a fine-tuning or zero-shot run
+                         ) -> float:
+    "Wall-clock seconds until `run`, started now, first keeps its progress: its next checkpoint (a zero-shot run: its first task); nan when unpriced."
+    spec, pspec = run.spec, parent.spec if parent else None
+    if spec["command"] == "zero-shot":  # it writes zero_shot.json after each task
+        frames = run_frames({**spec, "tasks": (spec.get("tasks") or DOMAINS[spec["domain"]])[:1]}, pspec)
+    else:
+        every = make_config(spec.get("profile", "cpu"), *(spec.get("set") or []),
+                            method=spec.get("agent") or ("tdmpc" if spec["command"] == "train" else "euclid")).train.checkpoint_every_frames
+        frames = min(every, max(run_frames(spec) - frames_reached(run.out), 0))
+    rate, _ = price(r, spec_kind(spec, pspec))
+    return frames / rate if rate > 0 else float("nan")
 
 # %% ../nbs/17b_costs.ipynb #7bba36a5
 def plan(manifest, # a TOML manifest

@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import ConfigError, make_config
-from .costs import rates, seconds_left
+from .costs import rates, seconds_left, seconds_to_checkpoint
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
@@ -296,6 +296,7 @@ class _Pool:
         self.margin_s = 60  # what a run's start and its last checkpoint add to the estimate, besides 10%
         self.root = None  # the run store that `rates` reads (set with the deadline)
         self.fill_idle, self.filling = False, set()  # `--fill-idle`: head starts in slots no run can use before the deadline
+        self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
@@ -326,7 +327,7 @@ class _Pool:
     def reprice(self):
         "With a deadline: read the rates again, now with the run just finished, and price the waiting runs anew."
         if self.deadline is None or self.root is None: return
-        self.rates, self.need = rates(self.root), {}
+        self.rates, self.need, self.to_ckpt = rates(self.root), {}, {}
 
     def fits(self, r: Run) -> bool:
         "Without a deadline, always; with one: `r` is expected to end before it (the rate of finished runs of its kind, +10% and `margin_s`)."
@@ -341,19 +342,29 @@ class _Pool:
             self.say(f"hold   {r.name}: {self.held[r.name]}")
         return False
 
+    def keeps_something(self, r: Run) -> bool:
+        "A head start is worth its slot if it reaches its first checkpoint before the deadline (`seconds_to_checkpoint`, +10% and `margin_s`; unpriced: yes)."
+        if r.name not in self.to_ckpt: self.to_ckpt[r.name] = seconds_to_checkpoint(r, self.rates, self.by_name.get(r.after))
+        s = self.to_ckpt[r.name]
+        return math.isnan(s) or s * 1.1 + self.margin_s <= self.deadline - time.time()
+
     def head_start(self, queue: list):
-        "`fill_idle`: a slot that no waiting run can use before the deadline starts the first held run anyway (stopped at the deadline, it keeps its checkpoint)."
-        for r in queue:
-            if r.name in self.held and (not r.after or self.status.get(r.after) in ("done", "skipped")):
+        "`fill_idle`: a slot that no waiting run can use before the deadline starts the first held run that would reach a checkpoint (stopped at the deadline, it keeps it)."
+        ready = [r for r in queue if r.name in self.held and (not r.after or self.status.get(r.after) in ("done", "skipped"))]
+        for r in ready:
+            if self.keeps_something(r):
                 queue.remove(r); self.filling.add(r.name); self.start(r)
                 self.say(f"       {r.name} is a head start: it cannot finish before the deadline, a later sweep on this folder resumes it")
                 return
+        if ready and not self.idle_said:  # once: the slot would only burn a start-up
+            self.idle_said = True
+            self.say(f"idle   no head start: none of the {len(ready)} held run(s) would reach a checkpoint before the deadline")
 
     def give_way(self, queue: list):
         "Stop a head start (it keeps its checkpoint) so that a run which fits gets its slot; it goes back to the front of `queue`."
         name = next(iter(self.filling)); self.filling.discard(name)
         p, log, t0, r = self.procs.pop(name)
-        _end(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); queue.insert(0, r)
+        _end(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); self.to_ckpt.pop(name, None); queue.insert(0, r)
         self.say(f"pause  {name}: its slot goes to a run that fits; it resumes from its checkpoint")
 
     def stop(self, sig):
