@@ -1,4 +1,4 @@
-"The session tools for long studies: tools/commit_runs.sh commits finished runs one by one; tools/sweep_session.sh refuses bad input."
+"The session tools for long studies: tools/commit_runs.sh commits finished runs one by one, tools/tidy_runs.sh removes starts that kept nothing; all refuse bad input."
 import json, os, shutil, subprocess, sys
 from pathlib import Path
 
@@ -34,6 +34,41 @@ def test_commit_runs_commits_each_finished_run_with_its_log(tmp_path):
 
 def test_session_tools_refuse_bad_input_in_one_line():
     for argv, msg in ((["commit_runs.sh", "no_such_experiment", "--once"], "commit_runs: no results/no_such_experiment"),
-                      (["sweep_session.sh", "no_such.toml", "18:00"], "sweep_session: no manifest no_such.toml")):
+                      (["sweep_session.sh", "no_such.toml", "18:00"], "sweep_session: no manifest no_such.toml"),
+                      (["tidy_runs.sh", "no_such_experiment"], "tidy_runs: no results/no_such_experiment"),
+                      (["tidy_runs.sh", "study", "--force"], "tidy_runs: --force: the only option is --dry-run")):
         r = subprocess.run(["bash", str(TOOLS / argv[0]), *argv[1:]], capture_output=True, text=True)
         assert r.returncode == 2 and r.stderr.strip() == msg, (r.returncode, r.stderr)
+
+def test_tidy_runs_removes_only_starts_that_kept_nothing(tmp_path):
+    repo = tmp_path / "repo"; (repo / "tools").mkdir(parents=True)
+    shutil.copy(TOOLS / "tidy_runs.sh", repo / "tools")
+    git(repo, "init", "-q")
+    runs = repo / "results" / "study"
+    files = {"finished/done.json": "{}", "finished.log": "done\n",  # committed below: never touched
+             "empty/config.json": "{}", "empty/.lock": "", "empty.log": "started\n",  # stopped in its start-up: removed
+             "resumable/checkpoint.pt": "x", "resumable.log": "frame 5000\n",  # a head start with a checkpoint: kept
+             "zs_half/zero_shot.json": "{}",  # a zero-shot run with its first tasks: kept
+             "going/config.json": "{}", "going/.lock": "", "going.log": "starting\n",  # its run holds the lock: kept
+             "orphan.log": "never made a folder\n", "fresh.log": "its folder comes next\n"}
+    for f, text in files.items(): (runs / f).parent.mkdir(parents=True, exist_ok=True); (runs / f).write_text(text)
+    old = 1e9  # 2001: older than the 2 minutes a starting run's log may wait for its folder
+    for f in ("orphan.log", "empty.log"): os.utime(runs / f, (old, old))
+    git(repo, "add", "results/study/finished", "results/study/finished.log")
+    git(repo, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "finished")
+    holder = subprocess.Popen([sys.executable, "-c", "import fcntl, sys, time; f = open(sys.argv[1], 'a'); "
+                               "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); time.sleep(60)", str(runs / "going" / ".lock")],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        dry = subprocess.run(["bash", "tools/tidy_runs.sh", "study", "--dry-run"], cwd=repo, capture_output=True, text=True)
+        assert dry.returncode == 0 and (runs / "empty").exists() and "would remove results/study/empty (nothing to resume)" in dry.stdout, dry
+        r = subprocess.run(["bash", "tools/tidy_runs.sh", "study"], cwd=repo, capture_output=True, text=True)
+    finally: holder.kill(); holder.wait()
+    assert r.returncode == 0, r.stderr
+    left = sorted(str(p.relative_to(runs)) for p in runs.rglob("*") if p.is_file())
+    assert left == ["finished.log", "finished/done.json", "fresh.log", "going.log", "going/.lock", "going/config.json",
+                    "resumable.log", "resumable/checkpoint.pt", "zs_half/zero_shot.json"], (left, r.stdout)
+    assert r.stdout.splitlines() == ["tidy_runs: removed results/study/empty (nothing to resume)",
+                                     "tidy_runs: removed results/study/empty.log (the log of a run with nothing to resume)",
+                                     "tidy_runs: removed results/study/orphan.log (no run folder)"], r.stdout

@@ -7,7 +7,8 @@
 #   stops the rest at WHEN; give WHEN about 10 minutes before the session stops, so the last commits land. A slot that
 #   no run can use before WHEN runs a head start of a held run (--fill-idle), which a later session resumes if it has
 #   these files (a fresh clone drops it).
-# - tools/commit_runs.sh commits each finished run with its log as it finishes.
+# - tools/commit_runs.sh commits each finished run with its log as it finishes; when the sweep ends, the loop stops, a last
+#   pass commits what finished, and tools/tidy_runs.sh removes the folders and logs of starts that kept nothing.
 # Both go on in the background with nohup; their logs are in /tmp/sweep_session/. Stop: kill the PIDs it prints.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +29,14 @@ echo "sweep_session: code at $(git -C "$code" log --oneline -1)"
 cd "$code"
 PYTHONPATH="$code" MUJOCO_GL=${MUJOCO_GL:-egl} nohup "$here/.venv/bin/python" -m euclid_nb.cli sweep "$code/$manifest" \
   --root "$here/results" --workers "$workers" --deadline "$deadline" --fill-idle >> "$logs/sweep.log" 2>&1 < /dev/null &
-echo "sweep_session: sweep pid $! (log $logs/sweep.log)"
+sweep_pid=$!
+echo "sweep_session: sweep pid $sweep_pid (log $logs/sweep.log)"
 cd "$here"
 nohup bash tools/commit_runs.sh "$exp" >> "$logs/commit.log" 2>&1 < /dev/null &
-echo "sweep_session: commits pid $! (log $logs/commit.log)"
+commit_pid=$!
+echo "sweep_session: commits pid $commit_pid (log $logs/commit.log)"
+# when the sweep ends: stop the commit loop, commit what finished last, remove the start-ups that kept nothing
+nohup bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 10; done; kill "$2" 2>/dev/null || true
+  bash tools/commit_runs.sh "$3" --once; bash tools/tidy_runs.sh "$3"; echo "$(date +%T) sweep ended; committed and tidied"' \
+  _ "$sweep_pid" "$commit_pid" "$exp" >> "$logs/commit.log" 2>&1 < /dev/null &
+echo "sweep_session: after the sweep, pid $! commits its last runs and runs tools/tidy_runs.sh $exp"
