@@ -12,7 +12,7 @@ import pandas as pd
 
 # %% auto #0
 __all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'compare',
-           'plot_curves', 'final_returns', 'plot_final', 'figure_path']
+           'task_order', 'plot_curves', 'final_returns', 'plot_final', 'figure_path']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -157,8 +157,14 @@ def compare(a, # the method's value per seed
             "verdict": verdict(lo, hi, a.size, b.size, null=0)}
 
 # %% ../nbs/12_results.ipynb #4fd567a6
+def task_order(tasks) -> list:
+    "`tasks` in URLB's order (`envs.TASKS`: stand, walk, run, flip, ...), any other name after them, sorted."
+    from euclid_nb.envs import TASKS
+    tasks = set(tasks)
+    return [t for t in TASKS if t in tasks] + sorted(tasks - set(TASKS))
+
 def plot_curves(df: pd.DataFrame, # from `load_runs`
-                tasks=None, # tasks to draw (default all)
+                tasks=None, # tasks to draw (default all, in `task_order`)
                 path=None, # save the figure here (PNG)
                 title: str = "",
                 errorbar="sd", # the band: "sd" (± std over seeds) or ("ci", 95) (95% bootstrap interval of the mean)
@@ -166,7 +172,7 @@ def plot_curves(df: pd.DataFrame, # from `load_runs`
     "Evaluation return against fine-tuning frames, the mean over seeds with a band (std or 95% interval), one panel per task."
     import matplotlib, matplotlib.ticker  # no backend forced: inline in a notebook, Agg where there is no display
     import matplotlib.pyplot as plt, seaborn as sns
-    tasks = list(tasks or sorted(df.task.unique()))
+    tasks = list(tasks or task_order(df.task.unique()))
     labels = sorted(df.label.unique())  # one colour per method in every panel
     palette = dict(zip(labels, sns.color_palette(n_colors=len(labels))))
     fig, axes = plt.subplots(1, len(tasks), figsize=(5 * len(tasks), 3.6), squeeze=False)
@@ -194,31 +200,36 @@ def final_returns(df: pd.DataFrame) -> pd.DataFrame:
 def plot_final(df: pd.DataFrame, # from `load_runs`
                by: str = "label", # the column that names the variants (x axis)
                path=None, # save the figure here (PNG)
-               title: str = "", order=None, # x order (default sorted)
+               title: str = "", order=None, # x order (default sorted); a variant keeps its place and colour in every panel
                xlabel: str | None = None,
                ncols: int | None = None, # panels per row (default: every task in one row)
+               tasks=None, # the panels (default every task, in `task_order`)
               ):
-    "Final evaluation return per variant: the mean over seeds as a bar, each seed as a dot, one panel per task."
-    import matplotlib
+    "Final evaluation return per variant: the mean over seeds as a bar with its 95% bootstrap interval (2+ seeds), each seed a dot, one panel per task."
     import matplotlib.pyplot as plt, seaborn as sns
     fin = final_returns(df)
-    tasks = sorted(fin.task.unique())
+    tasks = list(tasks or task_order(fin.task.unique()))
     order = list(order or sorted(fin[by].unique()))
+    colour = dict(zip(order, sns.color_palette(n_colors=len(order))))
     ncols = min(ncols or len(tasks), len(tasks)); nrows = -(-len(tasks) // ncols)
     fig, axes = plt.subplots(nrows, ncols, figsize=(max(4.5, 1.2 * len(order) + 2) * ncols, 3.8 * nrows), squeeze=False)
     for ax in axes.flat[len(tasks):]: ax.set_visible(False)
     for ax, task in zip(axes.flat, tasks):
         d = fin[fin.task == task]
-        sns.barplot(d, x=by, y="final", order=order, errorbar=None, ax=ax, color="#9ecae1")
         rng = np.random.default_rng(0)  # the dots' jitter is seeded: the same runs draw the same figure
         for i, v in enumerate(order):
             y = d.loc[d[by] == v, "final"].to_numpy()
-            ax.scatter(i + rng.uniform(-0.1, 0.1, len(y)), y, color="k", s=25, zorder=3)
+            if not len(y): continue  # its place stays empty
+            m, lo, hi = bootstrap_ci(y)
+            ax.bar(i, m, width=0.7, color=colour[v], alpha=0.45)
+            if len(y) > 1: ax.errorbar(i, m, yerr=[[m - lo], [hi - m]], color="k", capsize=4, lw=1)  # one seed: no interval
+            ax.scatter(i + rng.uniform(-0.12, 0.12, len(y)), y, color=colour[v], edgecolor="k", s=25, zorder=3)
         n = d.groupby(by).seed.nunique()
         seeds = f"{n.min()} seeds" if n.min() == n.max() else f"{n.min()}-{n.max()} seeds per bar"
         ax.set_title(f"{task} ({d.profile.iloc[0]} profile, {seeds})", fontsize=9)
+        ax.set_xticks(range(len(order)), [str(v) for v in order], rotation=20, ha="right", fontsize=8)
+        ax.set_xlim(-0.6, len(order) - 0.4)
         ax.set_xlabel(by if xlabel is None else xlabel); ax.set_ylabel("final episode return")
-        ax.tick_params(axis="x", labelsize=8, rotation=20)
     if title: fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     if path is not None: Path(path).parent.mkdir(parents=True, exist_ok=True); fig.savefig(path, dpi=120)
