@@ -142,18 +142,43 @@ def bootstrap_ci(values, # one number per seed
     q = (1 - level) / 2
     return float(v.mean()), float(np.quantile(means, q)), float(np.quantile(means, 1 - q))
 
+def _t_interval(diff: float, # the difference of means
+                var: float, # its estimated variance (the squared standard error)
+                df: float, # degrees of freedom of the t quantile
+                level: float) -> tuple:
+    "diff ± t quantile x standard error; (diff, diff) when the seeds have no spread."
+    from scipy import stats
+    if var == 0: return diff, diff
+    h = float(stats.t.ppf(0.5 + level / 2, df)) * float(np.sqrt(var))
+    return diff - h, diff + h
+
 def compare(a, # the method's value per seed
-            b, # the baseline's value per seed
-            n_boot: int = 10_000, # bootstrap resamples
+            b, # the baseline's value per seed (with `paired`: of the same seeds, in the same order)
+            paired: bool = False, # both ran from the same pre-training seeds: the interval of the per-seed differences
+            method: str = "t", # "t": Welch's t-interval (paired: Student's, on the differences); "bootstrap": percentile bootstrap
+            n_boot: int = 10_000, # bootstrap resamples (method="bootstrap")
             seed: int = 0, # of the resampling
+            level: float = 0.95, # coverage of the interval
            ) -> dict:
-    "Mean difference `a - b` with its 95% bootstrap interval and a verdict (holds / does not hold / inconclusive)."
+    "Mean difference `a - b`, its interval (Welch's t by default) and a verdict (holds / does not hold / inconclusive)."
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if method not in ("t", "bootstrap"): raise ValueError(f"compare: method must be 't' or 'bootstrap', got {method!r}")
+    if paired and a.shape != b.shape: raise ValueError(f"compare(paired=True): one value per seed on each side, got {a.size} and {b.size}")
+    diff, q = float(a.mean() - b.mean()), [(1 - level) / 2, (1 + level) / 2]
     rng = np.random.default_rng(seed)
-    d = rng.choice(a, size=(n_boot, a.size)).mean(1) - rng.choice(b, size=(n_boot, b.size)).mean(1)
-    lo, hi = (float(x) for x in np.quantile(d, [0.025, 0.975]))
+    if method == "bootstrap":
+        d = (rng.choice(a - b, size=(n_boot, a.size)).mean(1) if paired else
+             rng.choice(a, size=(n_boot, a.size)).mean(1) - rng.choice(b, size=(n_boot, b.size)).mean(1))
+        lo, hi = (float(x) for x in np.quantile(d, q))
+    elif min(a.size, b.size) < 2: lo = hi = float("nan")  # one seed has no spread to estimate: no interval
+    elif paired: lo, hi = _t_interval(diff, (a - b).var(ddof=1) / a.size, a.size - 1, level)
+    else:
+        va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+        df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1)) if va + vb > 0 else 1.0  # Welch-Satterthwaite
+        lo, hi = _t_interval(diff, va + vb, df, level)
     from euclid_nb.aggregate import verdict  # one rule for every claim: the interval against 0, at least 3 seeds
-    return {"diff": float(a.mean() - b.mean()), "low": lo, "high": hi, "n_a": int(a.size), "n_b": int(b.size),
+    return {"diff": diff, "low": lo, "high": hi, "n_a": int(a.size), "n_b": int(b.size),
+            "interval": ("paired " if paired else "") + ("bootstrap" if method == "bootstrap" else "t" if paired else "Welch t"),
             "verdict": verdict(lo, hi, a.size, b.size, null=0)}
 
 # %% ../nbs/12_results.ipynb #4fd567a6
