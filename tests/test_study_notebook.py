@@ -24,11 +24,11 @@ def run_study(results: Path) -> str:
     return "\n".join(out)
 
 def test_every_section_renders_from_a_full_study(tmp_path):
-    assert make_study(tmp_path, seeds=5) == 216
+    assert make_study(tmp_path, seeds=5) == 236
     before = sorted((ROOT / "figures").iterdir())
     text = run_study(tmp_path)
     assert "not run yet" not in text
-    assert "| walker_flip | " in text and "(n=5) | " in text and "(n=3) |" in text  # 5 seeds model-based, 3 DDPG
+    assert "| walker_flip | " in text and "(n=5) | " in text and "(n=3) |" in text  # 5 seeds model-based and DDPG + Disagreement and CIC, 3 APT and DIAYN
     assert "| EUCLID (disagreement) | " in text and "5 x 4 |" in text and "3 x 4 |" in text  # the rliable table
     assert "holds" in text  # EUCLID's made-up returns beat DDPG's by far
     assert "full reuse minus fresh encoder" in text and "100k minus 20k PT frames" in text
