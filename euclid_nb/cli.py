@@ -74,7 +74,8 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--deadline", default=None, metavar="WHEN", help="start only runs expected to end before WHEN (HH:MM, an ISO time, or +90m), "
                    "priced at the rates of finished runs under --root; stop what still runs at WHEN (it resumes from its checkpoint)")
     w.add_argument("--fill-idle", action="store_true", help="with --deadline: a slot that no run can use before WHEN starts the next held run anyway, "
-                   "a head start that a later sweep on the same folders resumes (stopped at WHEN, or when a run that fits needs the slot)")
+                   "a head start that a later sweep on the same folders resumes (stopped at WHEN, or when a run that fits needs the slot); "
+                   "only one that reaches its first checkpoint before WHEN")
     w.add_argument("--adopt", action="store_true", help="stamp the manifest's id into its existing runs made before manifests (config.json without one), where they match it; run nothing")
     d = sub.add_parser("demo", help="the README's main job: a small EUCLID vs TD-MPC comparison on walker (CPU, ~20 min)")
     d.add_argument("--out", default="runs/demo", help="where the demo's runs and figure go (default runs/demo)")
