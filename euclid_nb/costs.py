@@ -13,8 +13,8 @@ from .config import ConfigError, make_config
 from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
-__all__ = ['KIND', 'run_kind', 'spec_kind', 'wall_rate', 'rates', 'price', 'zero_shot_frames', 'run_frames', 'frames_reached',
-           'seconds_left', 'seconds_to_checkpoint', 'plan']
+__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_rate', 'rates', 'price', 'zero_shot_frames', 'run_frames',
+           'frames_reached', 'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -29,14 +29,21 @@ def run_kind(cfg: dict) -> dict:
             "profile": cfg.get("profile", "?"), "precision": t.get("precision", "fp32"),
             "compile": bool((cfg.get("planner") or {}).get("compile"))}
 
+def spec_config(spec: dict, # a manifest run's values (`Run.spec`): command, agent, profile, set ...
+                sets: list | None = None, # `key=value` overrides in place of the run's own `set` (its pre-training's, say)
+               ):
+    "The config a manifest run will have: its profile with its overrides, for its agent (a `train` run: TD-MPC)."
+    method = spec.get("agent") or ("tdmpc" if spec["command"] == "train" else "euclid")
+    return make_config(spec.get("profile", "cpu"), *(spec.get("set") if sets is None else sets) or [], method=method)
+
 def spec_kind(spec: dict, # a manifest run's values (`Run.spec`): command, agent, explore, profile, set ...
               parent: dict | None = None, # its pre-training's values, for a fine-tuning or zero-shot run
              ) -> dict:
     "`run_kind` of a run a manifest declares, from the config it will have."
-    method = spec.get("agent") or ("tdmpc" if spec["command"] == "train" else "euclid")
     mode = {"train": "scratch", "zero-shot": "zero_shot"}.get(spec["command"], spec["command"])
-    own = make_config(spec.get("profile", "cpu"), *(spec.get("set") or []), method=method)
-    model = make_config(spec.get("profile", "cpu"), *((parent or spec).get("set") or []), method=method).model
+    own = spec_config(spec)
+    model = spec_config(spec, (parent or spec).get("set")).model  # a fine-tuning's model is its pre-training's
+    method = own.method
     return {"method": method, "mode": mode, "explore": "" if mode == "scratch" else spec.get("explore") or "disagreement",
             "heads": model.num_heads if method == "euclid" else "-", "separate": not model.shared_backbone,
             "profile": own.profile, "precision": own.train.precision, "compile": bool(own.planner.compile)}
@@ -132,8 +139,7 @@ def seconds_to_checkpoint(run, # a `sweep.Run`
     if spec["command"] == "zero-shot":  # it writes zero_shot.json after each task
         frames = run_frames({**spec, "tasks": (spec.get("tasks") or DOMAINS[spec["domain"]])[:1]}, pspec)
     else:
-        every = make_config(spec.get("profile", "cpu"), *(spec.get("set") or []),
-                            method=spec.get("agent") or ("tdmpc" if spec["command"] == "train" else "euclid")).train.checkpoint_every_frames
+        every = spec_config(spec).train.checkpoint_every_frames
         frames = min(every, max(run_frames(spec) - frames_reached(run.out), 0))
     rate, _ = price(r, spec_kind(spec, pspec))
     return frames / rate if rate > 0 else float("nan")

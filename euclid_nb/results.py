@@ -11,8 +11,8 @@ import numpy as np
 import pandas as pd
 
 # %% auto #0
-__all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'compare',
-           'task_order', 'plot_curves', 'final_returns', 'plot_final', 'figure_path']
+__all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'welch_df',
+           'compare', 'seeds_to_decide', 'task_order', 'plot_curves', 'final_returns', 'plot_final', 'figure_path']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -142,6 +142,14 @@ def bootstrap_ci(values, # one number per seed
     q = (1 - level) / 2
     return float(v.mean()), float(np.quantile(means, q)), float(np.quantile(means, 1 - q))
 
+def welch_df(va: float, # the method's squared standard error (variance over seeds / seeds)
+             vb: float, # the baseline's
+             na: int, # the method's seeds
+             nb: int, # the baseline's
+            ) -> float:
+    "Welch-Satterthwaite degrees of freedom of a difference of two means (1 when neither side has spread)."
+    return (va + vb) ** 2 / (va ** 2 / (na - 1) + vb ** 2 / (nb - 1)) if va + vb > 0 else 1.0
+
 def _t_interval(diff: float, # the difference of means
                 var: float, # its estimated variance (the squared standard error)
                 df: float, # degrees of freedom of the t quantile
@@ -174,12 +182,26 @@ def compare(a, # the method's value per seed
     elif paired: lo, hi = _t_interval(diff, (a - b).var(ddof=1) / a.size, a.size - 1, level)
     else:
         va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
-        df = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1)) if va + vb > 0 else 1.0  # Welch-Satterthwaite
-        lo, hi = _t_interval(diff, va + vb, df, level)
+        lo, hi = _t_interval(diff, va + vb, welch_df(va, vb, a.size, b.size), level)
     from euclid_nb.aggregate import verdict  # one rule for every claim: the interval against 0, at least 3 seeds
     return {"diff": diff, "low": lo, "high": hi, "n_a": int(a.size), "n_b": int(b.size),
             "interval": ("paired " if paired else "") + ("bootstrap" if method == "bootstrap" else "t" if paired else "Welch t"),
             "verdict": verdict(lo, hi, a.size, b.size, null=0)}
+
+# %% ../nbs/12_results.ipynb #79be721d
+def seeds_to_decide(a, # the method's value per seed
+                    b, # the baseline's value per seed
+                    level: float = 0.95, # coverage of the interval
+                    most: int = 50, # give up above this many seeds a side
+                   ) -> str:
+    "Fewest seeds a side (3 or more) at which `a`'s and `b`'s mean difference and spreads clear 0 (a projection)."
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if min(a.size, b.size) < 2: return "-"  # one seed: no spread to project with
+    d, sa, sb = float(a.mean() - b.mean()), a.var(ddof=1), b.var(ddof=1)
+    for n in range(3, most + 1):
+        lo, hi = _t_interval(d, (sa + sb) / n, welch_df(sa / n, sb / n, n, n), level)
+        if lo > 0 or hi < 0: return str(n)
+    return f"> {most}"
 
 # %% ../nbs/12_results.ipynb #4fd567a6
 def task_order(tasks) -> list:
