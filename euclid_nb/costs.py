@@ -13,8 +13,8 @@ from .config import ConfigError, make_config
 from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
-__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_rate', 'rates', 'price', 'zero_shot_frames', 'run_frames',
-           'frames_reached', 'seconds_left', 'seconds_to_checkpoint', 'plan']
+__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'rates', 'price', 'zero_shot_frames',
+           'run_frames', 'frames_reached', 'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -49,6 +49,12 @@ def spec_kind(spec: dict, # a manifest run's values (`Run.spec`): command, agent
             "profile": own.profile, "precision": own.train.precision, "compile": bool(own.planner.compile)}
 
 # %% ../nbs/17b_costs.ipynb #1fe7d4b0
+def wall_seconds(d: Path) -> float | None:
+    "A finished run's wall-clock seconds over all its sittings (`done.json`'s `wall_s`; a zero-shot run: `zero_shot.json`'s); None without."
+    for f in ("zero_shot.json", "done.json"):
+        if (Path(d) / f).exists(): return json.loads((Path(d) / f).read_text()).get("wall_s") or None
+    return None
+
 def wall_rate(d: Path) -> float | None:
     "A finished run's wall-clock frames/s once it learns: over its evaluations after the seed frames, or frames / wall_s (done.json, zero_shot.json)."
     d, ev = Path(d), Path(d) / "eval.csv"
