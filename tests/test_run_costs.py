@@ -61,3 +61,22 @@ def test_plan_says_when_no_run_of_a_kind_exists(tmp_path):
     assert r.returncode == 0, r.stderr
     assert r.stdout.startswith("| stage | kind | runs |") and r.stdout.count("no finished run") == 3
     assert "8 runs (0 finished)" in r.stdout
+
+def test_update_rewrites_only_the_plan_block(tmp_path):
+    m = tmp_path / "costs.toml"; m.write_text(MANIFEST)
+    (tmp_path / "results").mkdir()
+    doc = tmp_path / "README.md"
+    doc.write_text(f"# Costs\n\nbefore\n<!-- plan: {m} -->\nan old plan\n<!-- /plan -->\nafter\n")
+    cmd = [sys.executable, str(ROOT / "tools" / "run_costs.py"), "--plan", str(m), "--root", str(tmp_path / "results"), "--update", str(doc)]
+    for _ in range(2):  # twice: the second run replaces the first one's block, not adds to it
+        r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+        assert r.returncode == 0, r.stderr
+    text = doc.read_text()
+    assert text.startswith("# Costs\n\nbefore\n") and text.endswith("<!-- /plan -->\nafter\n") and "an old plan" not in text
+    assert text.count("| stage | kind | runs |") == 1 and text.count("8 runs (0 finished)") == 1 and "Priced on " in text
+    doc.write_text("no markers\n")
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode != 0 and "needs one line '<!-- plan:" in r.stderr and "Traceback" not in r.stderr
+    assert doc.read_text() == "no markers\n"
+    r = subprocess.run(cmd[:2] + ["--update", str(doc)], capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 2 and "--update goes with --plan" in r.stderr

@@ -4,6 +4,7 @@ plan will cost at those rates.
 
     python tools/run_costs.py [--root results] [--experiments walker10k,compile_parity,...]
     python tools/run_costs.py --plan experiments/walker_cpubench.toml [--workers 2] [--markdown]
+    python tools/run_costs.py --plan experiments/walker_cpubench.toml --update experiments/README.md
 
 Without --plan: for every finished run under the root (its `done.json`), the environment frames per second of its
 episodes once updates run (train.csv's `fps` column, rows with updates > 0 after the first), grouped by kind of run:
@@ -20,8 +21,11 @@ then same method and mode), and says so. The pricing is `euclid_nb.costs` (nbs/1
 Zero-shot runs (every head on every task, planning only) are priced at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
 `core_hours_left` leaves out the finished runs.
+With --update FILE, the markdown plan, its totals and the time it was priced replace what stands in FILE between the
+lines `<!-- plan: MANIFEST -->` and `<!-- /plan -->` (MANIFEST as given to --plan); FILE without them is an error.
 """
-import argparse, json
+import argparse, json, sys
+from datetime import datetime, timezone
 from pathlib import Path
 import pandas as pd
 from euclid_nb.costs import plan, run_kind  # the pricing lives in the library (nbs/17b_costs.ipynb); `euclid sweep --deadline` uses it too
@@ -46,6 +50,21 @@ def _markdown(df: pd.DataFrame) -> str:
     cells = lambda row: "| " + " | ".join("" if pd.isna(v) else str(v) for v in row) + " |"
     return "\n".join([cells(df.columns), "|" + "---|" * len(df.columns), *(cells(r) for r in df.itertuples(index=False))])
 
+def totals(p: pd.DataFrame, workers: int) -> str:
+    "The plan's one-line summary: runs, finished, core-hours, machine-hours, left."
+    return (f"{p.runs.sum()} runs ({p.done.sum()} finished), {p.core_hours.sum():.1f} core-hours, "
+            f"{p.core_hours.sum() / workers:.1f} hours of this machine at {workers} runs at a time; "
+            f"left: {p.core_hours_left.sum() / workers:.1f} hours")
+
+def update(path: Path, manifest: str, block: str) -> None:
+    "Replace what stands between `<!-- plan: manifest -->` and `<!-- /plan -->` in `path` with `block`."
+    start, end = f"<!-- plan: {manifest} -->", "<!-- /plan -->"
+    text = path.read_text()
+    if text.count(start) != 1 or end not in text.split(start, 1)[1]:
+        sys.exit(f"run_costs: {path} needs one line {start!r} and a line {end!r} after it, to put the plan between")
+    head, rest = text.split(start, 1)
+    path.write_text(f"{head}{start}\n{block}\n{end}{rest.split(end, 1)[1]}")
+
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     ap.add_argument("--root", default="results")
@@ -53,12 +72,19 @@ if __name__ == "__main__":
     ap.add_argument("--plan", default=None, help="a manifest: the cost of its runs at the measured rates")
     ap.add_argument("--workers", type=int, default=2, help="runs at a time (--plan)")
     ap.add_argument("--markdown", action="store_true", help="print the plan as a markdown table")
+    ap.add_argument("--update", default=None, metavar="FILE", help="write the markdown plan into FILE between its plan markers (--plan)")
     a = ap.parse_args()
+    if a.update and not a.plan: ap.error("--update goes with --plan")
+    if a.update and not Path(a.update).is_file(): ap.error(f"--update: no file {a.update}")
     if a.plan:
         p = plan(a.plan, a.root, a.workers)
-        print(_markdown(p) if a.markdown else p.to_string(index=False))
-        print(f"\n{p.runs.sum()} runs ({p.done.sum()} finished), {p.core_hours.sum():.1f} core-hours, "
-              f"{p.core_hours.sum() / a.workers:.1f} hours of this machine at {a.workers} runs at a time; "
-              f"left: {p.core_hours_left.sum() / a.workers:.1f} hours")
+        if a.update:
+            when = datetime.now(timezone.utc).strftime("%Y-%m-%d at %H:%M UTC")
+            update(Path(a.update), a.plan, f"Priced on {when} by `python tools/run_costs.py --plan {a.plan} --update {a.update}`:\n\n"
+                                            f"{_markdown(p)}\n\n{totals(p, a.workers)}")
+            print(f"run_costs: the plan of {a.plan} written into {a.update} ({totals(p, a.workers)})")
+        else:
+            print(_markdown(p) if a.markdown else p.to_string(index=False))
+            print(f"\n{totals(p, a.workers)}")
     else:
         print(costs(a.root, a.experiments.split(",") if a.experiments else None).to_string(index=False))
