@@ -57,6 +57,16 @@ def _seeded(seed: int):
     try: yield
     finally: np.random.set_state(state)
 
+def _each(fn, # an rliable function of (a dict of score arrays, ...) returning two dicts
+          scores: dict, # its first argument
+          seed: int, *args, **kw) -> tuple:
+    "rliable's `fn` on each entry of `scores` alone, each seeded alike: one method's interval does not depend on which others are there."
+    out = ({}, {})
+    for k, v in scores.items():
+        with _seeded(seed): res = fn({k: v}, *args, **kw)
+        for o, r in zip(out, res): o.update(r)
+    return out
+
 METRICS = {"IQM": metrics.aggregate_iqm, "Mean": metrics.aggregate_mean, "Median": metrics.aggregate_median,
            "Optimality gap": metrics.aggregate_optimality_gap}
 
@@ -65,8 +75,7 @@ def aggregate_scores(scores: dict, # method -> (runs x tasks) normalized scores,
                      seed: int = 0, # of the resampling: the same scores give the same intervals
                     ) -> pd.DataFrame:
     "IQM, mean, median and optimality gap of each method with 95% stratified-bootstrap intervals (rliable); one row per method and metric."
-    with _seeded(seed):
-        point, ci = rly.get_interval_estimates(scores, lambda s: np.array([fn(s) for fn in METRICS.values()]), reps=reps)
+    point, ci = _each(rly.get_interval_estimates, scores, seed, lambda s: np.array([fn(s) for fn in METRICS.values()]), reps=reps)
     return pd.DataFrame([{"method": m, "metric": name, "value": float(point[m][i]), "low": float(ci[m][0, i]),
                           "high": float(ci[m][1, i]), "runs": scores[m].shape[0], "tasks": scores[m].shape[1]}
                          for m in scores for i, name in enumerate(METRICS)])
@@ -145,7 +154,7 @@ def improvement(scores: dict, # method -> (runs x tasks) normalized scores, from
     missing = [b for b in baselines if b not in scores]
     if missing: raise ValueError(f"improvement: no scores for {missing}; methods: {', '.join(scores)}")
     pairs = {f"{method}|{b}": (scores[method], scores[b]) for b in baselines}
-    with _seeded(seed): p, ci = rly.get_interval_estimates(pairs, metrics.probability_of_improvement, reps=reps)
+    p, ci = _each(rly.get_interval_estimates, pairs, seed, metrics.probability_of_improvement, reps=reps)
     rows = []
     for b in baselines:
         k = f"{method}|{b}"; lo, hi = (float(x) for x in np.ravel(ci[k]))
@@ -199,7 +208,7 @@ def plot_profiles(scores: dict, # method -> (runs x tasks) normalized scores, fr
     import matplotlib.pyplot as plt
     from rliable import plot_utils
     taus = np.linspace(0, 1.1, 56) if taus is None else np.asarray(taus)
-    with _seeded(seed): prof, cis = rly.create_performance_profile(scores, taus, reps=reps)
+    prof, cis = _each(rly.create_performance_profile, scores, seed, taus, reps=reps)
     import seaborn as sns
     from matplotlib.lines import Line2D
     colors = dict(zip(prof, sns.color_palette("colorblind", len(prof))))
