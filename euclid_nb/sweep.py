@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import ConfigError, make_config
-from .costs import rates, seconds_left, seconds_to_checkpoint
+from .costs import frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
@@ -297,6 +297,7 @@ class _Pool:
         self.root = None  # the run store that `rates` reads (set with the deadline)
         self.fill_idle, self.filling = False, set()  # `--fill-idle`: head starts in slots no run can use before the deadline
         self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
+        self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a running run's own frames/s, when it turned out too slow
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
@@ -335,12 +336,41 @@ class _Pool:
         if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
             self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
         need, left = self.need[r.name], self.deadline - time.time()
+        if r.name in self.own_fps:  # it ran slower than its kind's price said: its own rate, measured in an earlier start
+            need = max(0 if math.isnan(need) else need, max(run_frames(r.spec) - frames_reached(r.out), 0) / self.own_fps[r.name])
         if not math.isnan(need) and need * 1.1 + self.margin_s <= left: return True
         if r.name not in self.held:  # say it once
             self.held[r.name] = ("no finished run of its kind to say how long it takes" if math.isnan(need) else
                                  f"needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min left before the deadline")
             self.say(f"hold   {r.name}: {self.held[r.name]}")
         return False
+
+    def own_rate(self, r: Run) -> tuple | None:
+        "A running run's (frames/s, frame): the median rate of its last 5 episodes once it learns (train.csv's `fps`, `updates` > 0) and its last frame; None before 3."
+        t = r.out / "train.csv"
+        try: lines = t.read_text().splitlines() if t.exists() else []
+        except OSError: return None
+        if not lines: return None
+        head = lines[0].split(",")
+        if not {"frame", "fps", "updates"} <= set(head): return None
+        rows = [x for x in (l.split(",") for l in lines[1:]) if len(x) == len(head)]  # the last line may be half written
+        learning = [x for x in rows if float(x[head.index("updates")] or 0) > 0][-5:]
+        if len(learning) < 3: return None
+        fps = sorted(float(x[head.index("fps")]) for x in learning)
+        return fps[len(fps) // 2], int(float(rows[-1][head.index("frame")]))
+
+    def overdue(self):
+        "With a deadline, once a minute: a run whose own rate says it ends after the deadline becomes a head start, so a run that fits can take its slot."
+        if self.deadline is None or time.time() - self.checked < self.check_every_s: return
+        self.checked = time.time()
+        for name, (p, log, t0, r) in self.procs.items():
+            if name in self.filling or r.spec["command"] == "zero-shot" or not (own := self.own_rate(r)) or own[0] <= 0: continue
+            fps, frame = own
+            need, left = max(run_frames(r.spec) - frame, 0) / fps, self.deadline - time.time()
+            if need * 1.1 + self.margin_s > left:
+                self.own_fps[name] = fps; self.filling.add(name)
+                self.say(f"slow   {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
+                         "left; it goes on as a head start and gives way to a run that fits")
 
     def keeps_something(self, r: Run) -> bool:
         "A head start is worth its slot if it reaches its first checkpoint before the deadline (`seconds_to_checkpoint`, +10% and `margin_s`; unpriced: yes)."
@@ -379,6 +409,7 @@ class _Pool:
         try:
             while queue or self.procs:
                 self.reap(queue)
+                self.overdue()
                 if self.deadline is not None and time.time() >= self.deadline and self.procs:
                     self.say(f"deadline reached: stopping {len(self.procs)} run(s); each resumes from its checkpoint")
                     for name in self.procs:
