@@ -347,17 +347,11 @@ class _Pool:
 
     def own_rate(self, r: Run) -> tuple | None:
         "A running run's (frames/s, frame): the median rate of its last 5 episodes once it learns (train.csv's `fps`, `updates` > 0) and its last frame; None before 3."
-        t = r.out / "train.csv"
-        try: lines = t.read_text().splitlines() if t.exists() else []
-        except OSError: return None
-        if not lines: return None
-        head = lines[0].split(",")
-        if not {"frame", "fps", "updates"} <= set(head): return None
-        rows = [x for x in (l.split(",") for l in lines[1:]) if len(x) == len(head)]  # the last line may be half written
-        learning = [x for x in rows if float(x[head.index("updates")] or 0) > 0][-5:]
-        if len(learning) < 3: return None
-        fps = sorted(float(x[head.index("fps")]) for x in learning)
-        return fps[len(fps) // 2], int(float(rows[-1][head.index("frame")]))
+        import pandas as pd
+        try: t = pd.read_csv(r.out / "train.csv", usecols=["frame", "fps", "updates"]).dropna()  # a half-written last line: NaN
+        except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None  # none yet, or unreadable: no verdict, no crash
+        learning = t[t.updates > 0].tail(5)
+        return (float(learning.fps.median()), int(t.frame.iloc[-1])) if len(learning) >= 3 else None
 
     def overdue(self):
         "With a deadline, once a minute: a run whose own rate says it ends after the deadline becomes a head start, so a run that fits can take its slot."
