@@ -72,7 +72,7 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--only", default=None, metavar="GLOBS", help="only the runs whose names match these comma-separated globs, with their pre-trainings")
     w.add_argument("--stage", default=None, help="only the runs whose stage label starts with STAGE (e.g. 1)")
     w.add_argument("--deadline", default=None, metavar="WHEN", help="start only runs expected to end before WHEN (HH:MM, an ISO time, or +90m), "
-                   "priced at the rates of finished runs under --root; stop what still runs at WHEN (it resumes from its checkpoint); "
+                   "priced at the rates of finished runs under --root (a kind with none: its started runs' episodes); stop what still runs at WHEN (it resumes from its checkpoint); "
                    "a running run that its own rate says ends after WHEN gives its slot to a run that fits")
     w.add_argument("--fill-idle", action="store_true", help="with --deadline: a slot that no run can use before WHEN starts the next held run anyway, "
                    "a head start that a later sweep on the same folders resumes (stopped at WHEN, or when a run that fits needs the slot); "

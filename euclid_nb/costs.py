@@ -13,8 +13,8 @@ from .config import ConfigError, make_config
 from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
-__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'rates', 'price', 'zero_shot_frames',
-           'run_frames', 'frames_reached', 'seconds_left', 'seconds_to_checkpoint', 'plan']
+__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'rates', 'price',
+           'zero_shot_frames', 'run_frames', 'frames_reached', 'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -74,30 +74,48 @@ def wall_rate(d: Path) -> float | None:
     if len(t) < 2 or "fps" not in t: return None                                         # their episodes' own rates
     return float(t.frame.iloc[-1] / (t.frame.diff().fillna(t.frame.iloc[0]) / t.fps).sum())
 
+def episode_rate(d: Path, # a run folder, finished or not
+                 last: int | None = None, # only its last `last` learning episodes (None: all of them)
+                 after: int = 0, # only the episodes that end after this frame (a sitting's own: the frame it resumed past)
+                ) -> tuple[float, int] | None:
+    "(median frames/s of its learning episodes, the last frame) from train.csv (`fps` where `updates` > 0); None before 3, or unreadable."
+    try: t = pd.read_csv(Path(d) / "train.csv", usecols=["frame", "fps", "updates"]).dropna()  # a half-written last line: NaN
+    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None
+    learning = t[(t.updates > 0) & (t.frame > after)]
+    if last: learning = learning.tail(last)
+    return (float(learning.fps.median()), int(t.frame.iloc[-1])) if len(learning) >= 3 else None
+
 def rates(root="results", # a run store: every folder below it with a done.json (a zero-shot run: its zero_shot.json) counts
           threads: int | None = 1, # only runs made with this many threads (None: all)
+          started: bool = False, # also the unfinished runs with a checkpoint, at their episodes' rate (`episode_rate`)
          ) -> pd.DataFrame:
-    "One row per finished run under `root` made with `threads` threads: its kind (`run_kind`), threads and wall-clock frames/s."
+    "One row per finished (and, if `started`, unfinished) run under `root` made with `threads` threads: its kind, threads, frames/s."
     from euclid_nb.results import find_runs
     rows = []
     for r in find_runs(root).itertuples():
         d, cfg = Path(r.run), r.config
-        if not (d / "done.json").exists() and not (d / "zero_shot.json").exists(): continue
+        done = (d / "done.json").exists() or (d / "zero_shot.json").exists()
+        if not done and not (started and (d / "checkpoint.pt").exists()): continue
         n = (cfg.get("train") or {}).get("threads")
         if threads is not None and n != threads: continue
-        if (rate := wall_rate(d)): rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate})
-    return pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps"])
+        rate = wall_rate(d) if done else (episode_rate(d) or (None,))[0]
+        if rate: rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done})
+    return pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished"])
 
 # %% ../nbs/17b_costs.ipynb #126c624e
 def price(r: pd.DataFrame, # from `rates`
           kind: dict, # from `spec_kind`
          ) -> tuple[float, str]:
     "(median wall-clock frames/s, where it comes from) for runs of `kind`: the same kind, else the nearest; nan if none."
-    same = lambda *keys: r[np.logical_and.reduce([r[c] == kind[c] for c in keys])] if len(r) else r
-    base = ("profile", "precision", "compile")
-    for keys, how in ((("method", "mode", "explore", "heads", "separate"), "same kind"), (("method", "mode", "heads"), "same method, mode, heads"),
-                      (("method", "mode"), "same method and mode")):
-        if len(use := same(*base, *keys)): return float(use.wall_fps.median()), f"{how} ({len(use)} run{'s' * (len(use) != 1)})"
+    done = r[r.finished.astype(bool)] if "finished" in r else r
+    same = lambda r, *keys: r[np.logical_and.reduce([r[c] == kind[c] for c in keys])] if len(r) else r
+    base, kind_keys = ("profile", "precision", "compile"), ("method", "mode", "explore", "heads", "separate")
+    runs = lambda use: f"{len(use)} run{'s' * (len(use) != 1)}"
+    if len(use := same(done, *base, *kind_keys)): return float(use.wall_fps.median()), f"same kind ({runs(use)})"
+    if len(use := same(r[~r.index.isin(done.index)], *base, *kind_keys)):  # started, unfinished: their episodes' rate
+        return float(use.wall_fps.median()), f"same kind, unfinished ({runs(use)}, episodes only)"
+    for keys, how in ((("method", "mode", "heads"), "same method, mode, heads"), (("method", "mode"), "same method and mode")):
+        if len(use := same(done, *base, *keys)): return float(use.wall_fps.median()), f"{how} ({runs(use)})"
     if kind["mode"] == "zero_shot":  # no zero-shot run yet: a fine-tuning plans the same way and learns too
         rate, how = price(r, {**kind, "mode": "finetune"})
         return rate, (f"fine-tuning's rate, an over-estimate: {how}" if not math.isnan(rate) else how)
@@ -157,7 +175,7 @@ def plan(manifest, # a TOML manifest
         ) -> pd.DataFrame:
     "A manifest's runs grouped by stage and kind in the order they go: runs, frames, finished, the rate used, core- and machine-hours."
     from euclid_nb.sweep import load_manifest, run_done
-    r, rows = rates(root), {}
+    r, rows = rates(root, started=True), {}
     runs = load_manifest(manifest, root).runs
     by_name = {x.name: x for x in runs}
     for run in runs:

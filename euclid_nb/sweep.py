@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import ConfigError, make_config
-from .costs import frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint
+from .costs import episode_rate, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
@@ -298,6 +298,7 @@ class _Pool:
         self.fill_idle, self.filling = False, set()  # `--fill-idle`: head starts in slots no run can use before the deadline
         self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
         self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a running run's own frames/s, when it turned out too slow
+        self.start_frame = {}  # where a run's train.csv ended when this sweep started it: its own pace is read past it
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
@@ -308,6 +309,7 @@ class _Pool:
         r.out.parent.mkdir(parents=True, exist_ok=True)
         log = open(f"{r.out}.log", "a"); argv = command(r, t)
         log.write(f"== sweep {self.m.id}, attempt {self.tries[r.name]}, {time.strftime('%Y-%m-%d %H:%M:%S')}: euclid {shlex.join(argv)}\n"); log.flush()
+        self.start_frame[r.name] = frames_reached(r.out)  # an earlier sitting's episodes say nothing of this one's pace
         p = self.spawn(argv, t, log)
         self.procs[r.name] = (p, log, time.time(), r)
         self.say(f"start  {r.name} (attempt {self.tries[r.name]}, {t} thread{'s' * (t != 1)}; log {r.out}.log)")
@@ -328,7 +330,7 @@ class _Pool:
     def reprice(self):
         "With a deadline: read the rates again, now with the run just finished, and price the waiting runs anew."
         if self.deadline is None or self.root is None: return
-        self.rates, self.need, self.to_ckpt = rates(self.root), {}, {}
+        self.rates, self.need, self.to_ckpt = rates(self.root, started=True), {}, {}
 
     def fits(self, r: Run) -> bool:
         "Without a deadline, always; with one: `r` is expected to end before it (the rate of finished runs of its kind, +10% and `margin_s`)."
@@ -346,12 +348,8 @@ class _Pool:
         return False
 
     def own_rate(self, r: Run) -> tuple | None:
-        "A running run's (frames/s, frame): the median rate of its last 5 episodes once it learns (train.csv's `fps`, `updates` > 0) and its last frame; None before 3."
-        import pandas as pd
-        try: t = pd.read_csv(r.out / "train.csv", usecols=["frame", "fps", "updates"]).dropna()  # a half-written last line: NaN
-        except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None  # none yet, or unreadable: no verdict, no crash
-        learning = t[t.updates > 0].tail(5)
-        return (float(learning.fps.median()), int(t.frame.iloc[-1])) if len(learning) >= 3 else None
+        "A running run's (frames/s, frame): `costs.episode_rate` of its last 5 learning episodes of this sitting; None before 3, or unreadable (no verdict, no crash)."
+        return episode_rate(r.out, last=5, after=self.start_frame.get(r.name, 0))
 
     def overdue(self):
         "With a deadline, once a minute: a run whose own rate says it ends after the deadline becomes a head start, so a run that fits can take its slot."
@@ -486,9 +484,10 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     m, t = pool.m, pool.threads
     pool.say(f"{len(m.runs)} runs, {pool.workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
     if deadline is not None:
-        pool.deadline, pool.root, pool.rates = deadline, root, rates(root)
+        pool.deadline, pool.root, pool.rates = deadline, root, rates(root, started=True)
         pool.say(f"deadline {time.strftime('%Y-%m-%d %H:%M', time.localtime(deadline))}: starting only runs that end before it, "
-                 f"priced at the rates of {len(pool.rates)} finished runs under {root}")
+                 f"priced at the rates of {pool.rates.finished.sum()} finished runs under {root}"
+                 + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, for a kind with no finished run)" if not pool.rates.finished.all() else ""))
     for r in m.runs:
         if _finished(r, m.id): pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
     pool.run([r for r in m.runs if r.name not in pool.status])
