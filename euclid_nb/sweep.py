@@ -487,7 +487,7 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
         pool.deadline, pool.root, pool.rates = deadline, root, rates(root, started=True)
         pool.say(f"deadline {time.strftime('%Y-%m-%d %H:%M', time.localtime(deadline))}: starting only runs that end before it, "
                  f"priced at the rates of {pool.rates.finished.sum()} finished runs under {root}"
-                 + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, for a kind with no finished run)" if not pool.rates.finished.all() else ""))
+                 + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, which price only a kind with no finished run)" if not pool.rates.finished.all() else ""))
     for r in m.runs:
         if _finished(r, m.id): pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
     pool.run([r for r in m.runs if r.name not in pool.status])
