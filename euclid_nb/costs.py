@@ -106,7 +106,7 @@ def rates(root="results", # a run store: every folder below it with a done.json 
 def price(r: pd.DataFrame, # from `rates`
           kind: dict, # from `spec_kind`
          ) -> tuple[float, str]:
-    "(median wall-clock frames/s, where it comes from) for runs of `kind`: the same kind, else the nearest; nan if none."
+    "(median frames/s, where it comes from) for runs of `kind`: its finished runs, else its started ones, else the nearest finished kind; nan if none."
     done = r[r.finished.astype(bool)] if "finished" in r else r
     same = lambda r, *keys: r[np.logical_and.reduce([r[c] == kind[c] for c in keys])] if len(r) else r
     base, kind_keys = ("profile", "precision", "compile"), ("method", "mode", "explore", "heads", "separate")

@@ -333,7 +333,7 @@ class _Pool:
         self.rates, self.need, self.to_ckpt = rates(self.root, started=True), {}, {}
 
     def fits(self, r: Run) -> bool:
-        "Without a deadline, always; with one: `r` is expected to end before it (the rate of finished runs of its kind, +10% and `margin_s`)."
+        "Without a deadline, always; with one: `r` is expected to end before it (`costs.seconds_left` at its kind's price, +10% and `margin_s`)."
         if self.deadline is None: return True
         if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
             self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
