@@ -55,6 +55,11 @@ def stage(nb: Path) -> tuple[dict, str]:
             m = re.match(r"#\s+(.+)", src)
             if m and title == page_name(nb): title = m.group(1).strip()
             src = src.replace("](../figures/", "](figures/").replace('src="../figures/', 'src="figures/')
+            # a link to another notebook (`[the study](30_walker_cpubench.ipynb#rq4)`, right in Jupyter and on GitHub)
+            # goes to that notebook's page
+            src = re.sub(r"\]\((\d+[a-z]?_\w+)\.ipynb(#[^)\s]*)?\)",
+                         lambda m: f"]({page_name(Path(m.group(1)))}.html{m.group(2) or ''})"
+                         if (NBS / f"{m.group(1)}.ipynb").exists() else m.group(0), src)
             parts = src.split("```")  # outside code fences, a notebook named in code (`06_diversity`) links to its page
             parts[::2] = [re.sub(r"(?<![\[\w])`(\d+[a-z]?_\w+)`(?!\]|\()",
                                  lambda m: f"[`{m.group(1)}`]({page_name(Path(m.group(1)))}.html)"
