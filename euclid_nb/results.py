@@ -12,7 +12,8 @@ import pandas as pd
 
 # %% auto #0
 __all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'welch_df',
-           'compare', 'seeds_to_decide', 'task_order', 'plot_curves', 'final_returns', 'plot_final', 'figure_path']
+           'compare', 'seeds_to_decide', 'parity_verdict', 'paired_runs', 'task_order', 'plot_curves', 'final_returns',
+           'plot_final', 'figure_path']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -202,6 +203,36 @@ def seeds_to_decide(a, # the method's value per seed
         lo, hi = _t_interval(d, (sa + sb) / n, welch_df(sa / n, sb / n, n, n), level)
         if lo > 0 or hi < 0: return str(n)
     return f"> {most}"
+
+# %% ../nbs/12_results.ipynb #5cb84600
+def parity_verdict(low: float, # the interval's lower end, of a difference (e.g. bf16 minus fp32)
+                   high: float, # its upper end
+                   margin: float, # the largest difference that counts as none, in the interval's unit
+                   n: int, # pairs (or seeds a side) behind the interval
+                  ) -> str:
+    "Equivalence verdict: parity holds when the interval lies within ±`margin`, does not hold when it lies beyond it."
+    if not margin > 0: raise ValueError(f"parity_verdict: margin must be > 0, got {margin}")
+    if n < 3 or np.isnan(low) or np.isnan(high): return f"inconclusive (n = {n}: too few)"
+    if -margin <= low and high <= margin: return f"parity holds (within ±{margin:g})"
+    if low > margin or high < -margin: return f"does not hold (differs by more than {margin:g})"
+    return "inconclusive at this budget"
+
+def paired_runs(evals: pd.DataFrame, # evaluations, from `load_runs`
+                a: str, # the label of one arm, e.g. "EUCLID (disagreement) [bf16]"
+                b: str, # the label it is paired with, e.g. "EUCLID (disagreement)"
+                frame: int, # the evaluation compared, in train frames
+               ) -> pd.DataFrame:
+    "One row per (task, pretrain_frames, seed) both arms reached `frame` on: each return and `a - b` in normalized points (100 = the expert)."
+    keys = ["task", "pretrain_frames", "seed"]
+    f = evals[(evals.frame == frame) & evals.label.isin([a, b])]
+    twice = f.groupby(keys + ["label"]).run.nunique()
+    if (twice > 1).any():
+        raise ValueError(f"paired_runs: more than one run of a label at {dict(zip(keys + ['label'], twice[twice > 1].index[0]))}")
+    w = f.pivot_table(index=keys, columns="label", values="episode_return")
+    if a not in w or b not in w: return pd.DataFrame(columns=keys + [a, b, "diff_points"])
+    w = w[[a, b]].dropna().reset_index()
+    w["diff_points"] = [100 * (expert_normalized(t, x) - expert_normalized(t, y)) for t, x, y in zip(w.task, w[a], w[b])]
+    return w.rename_axis(columns=None)
 
 # %% ../nbs/12_results.ipynb #4fd567a6
 def task_order(tasks) -> list:

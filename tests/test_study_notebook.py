@@ -24,7 +24,7 @@ def run_study(results: Path) -> str:
     return "\n".join(out)
 
 def test_every_section_renders_from_a_full_study(tmp_path):
-    assert make_study(tmp_path, seeds=5) == 236
+    assert make_study(tmp_path, seeds=5) == 242
     before = sorted((ROOT / "figures").iterdir())
     text = run_study(tmp_path)
     assert "not run yet" not in text
@@ -34,6 +34,7 @@ def test_every_section_renders_from_a_full_study(tmp_path):
     assert "all at once" in text  # the per-task claims' Bonferroni column
     assert "full reuse minus fresh encoder" in text and "100k minus 20k PT frames" in text
     assert text.count("spread over heads / evaluation noise") == 5  # RQ4(a): one line per pre-training run
+    assert "[bf16]" not in text  # stage P's bf16 fine-tunings belong to nb 15's parity test, not to the fp32 tables
     assert sorted((ROOT / "figures").iterdir()) == before  # IN_TEST: no tracked figure rewritten
 
 def test_a_study_in_progress_says_what_is_missing(tmp_path):
