@@ -11,10 +11,10 @@ import torch
 from .config import Config, ConfigError
 
 # %% auto #0
-__all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'RunError', 'RunInterrupted',
-           'Terminated', 'handle_sigterm', 'tmp_path', 'atomic_write', 'remove_stale_tmp', 'CSVLog', 'RunLock',
-           'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir', 'unpickling_refusal', 'save_checkpoint',
-           'load_checkpoint', 'mark_done', 'finished']
+__all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'SITTINGS_FILE', 'RunError',
+           'RunInterrupted', 'Terminated', 'handle_sigterm', 'tmp_path', 'atomic_write', 'remove_stale_tmp', 'CSVLog',
+           'RunLock', 'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir', 'unpickling_refusal',
+           'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished', 'machine_info', 'record_sitting']
 
 # %% ../nbs/10a_rundir.ipynb #5d5b9312
 class RunError(Exception):
@@ -114,7 +114,7 @@ class RunLock:
     def __exit__(self, *exc): self.release()
 
 # %% ../nbs/10a_rundir.ipynb #5dec2ce1
-RUN_FILES = ("checkpoint.pt", "eval.csv", "train.csv", "head_selection.json", "zero_shot.json", "done.json")
+RUN_FILES = ("checkpoint.pt", "eval.csv", "train.csv", "head_selection.json", "zero_shot.json", "done.json", "sittings.csv")
 
 def check_out_dir(out) -> Path:
     "`out` as a `Path`, or `RunError` when it cannot be a run folder (empty, a file, below a file)."
@@ -203,3 +203,31 @@ def finished(out) -> dict | None:
     f = Path(out) / DONE_FILE
     try: return json.loads(f.read_text()) if f.exists() else None
     except ValueError: return None  # a damaged mark: the checkpoint decides
+
+# %% ../nbs/10a_rundir.ipynb #6d53383b
+SITTINGS_FILE = "sittings.csv"
+
+def _cpu() -> tuple[str, str]:
+    "(the CPU's model name, its bf16 matrix units: amx | avx512_bf16 | none), from /proc/cpuinfo where there is one."
+    import platform
+    try: info = Path("/proc/cpuinfo").read_text()
+    except OSError: return platform.processor() or platform.machine(), "unknown"
+    model = next((l.split(":", 1)[1].strip() for l in info.splitlines() if l.startswith("model name")), platform.machine())
+    flags = next((l.split(":", 1)[1].split() for l in info.splitlines() if l.startswith("flags")), [])
+    return model, "amx" if "amx_bf16" in flags else "avx512_bf16" if "avx512_bf16" in flags else "none"
+
+def machine_info() -> dict:
+    "What a run's speed and last bits depend on: CPU model and bf16 units, torch's kernel level, threads, GPU, torch."
+    cpu, bf16 = _cpu()
+    return {"cpu": cpu, "bf16_units": bf16, "cpu_capability": torch.backends.cpu.get_cpu_capability(),
+            "threads": torch.get_num_threads(), "gpu": torch.cuda.get_device_name(0) if torch.cuda.is_available() else "",
+            "torch": torch.__version__}
+
+def record_sitting(out, # the run folder (open: its lock held)
+                   **where, # where the run stands as it starts, e.g. from_frame=10000
+                  ) -> dict:
+    "Append this sitting's row (UTC start, `where`, `machine_info`) to `out/sittings.csv`; returns the row."
+    import datetime
+    row = {"started_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M:%S"), **where, **machine_info()}
+    CSVLog(Path(out) / SITTINGS_FILE).append(row)
+    return row

@@ -17,7 +17,7 @@ from .envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from .buffer import ReplayBuffer
 from .loop_agent import LoopAgent, check_mode
 from .snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
-from .rundir import (RunError, RunInterrupted, Terminated, CSVLog, atomic_write, check_out_dir, open_run_dir,
+from .rundir import (RunError, RunInterrupted, Terminated, CSVLog, atomic_write, check_out_dir, open_run_dir, record_sitting,
                               prepare_run_dir, snapshot_ref, remove_stale_tmp, save_checkpoint, load_checkpoint, mark_done, finished)
 
 # %% auto #0
@@ -193,6 +193,7 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
         remove_stale_tmp(out)
         evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
         st, heads = _resume(out, agent, buffer, evals, trains)
+        record_sitting(out, from_frame=st.frame)  # sittings.csv: when, from which frame, on what machine
         loop = TrainLoop(cfg, out, mode, agent, buffer, env, eval_envs, task, evals, trains, st, heads, snapshot, progress)
         return loop.run(stop_at_frame)
 

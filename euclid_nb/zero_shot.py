@@ -16,7 +16,7 @@ from .envs import make_env, domain_of, TASKS
 from .loop_agent import select_head
 from .train import finetune_config, action_repeat, evaluate
 from .snapshot import read_snapshot, finetune_from_snapshot
-from .rundir import check_out_dir, open_run_dir, prepare_run_dir, snapshot_ref, atomic_write
+from .rundir import check_out_dir, open_run_dir, prepare_run_dir, snapshot_ref, atomic_write, record_sitting
 
 # %% auto #0
 __all__ = ['zero_shot_returns', 'run_zero_shot', 'load_zero_shot', 'plot_zero_shot']
@@ -65,6 +65,7 @@ def run_zero_shot(snapshot, # a pre-training snapshot file
         res = json.loads(f.read_text()) if f.exists() else {"snapshot": snapshot_ref(snapshot, out), "pretrain_frames": snap["frames"],
                                                              "episodes": episodes, "tasks": {}}
         todo = [t for t in tasks if t not in res["tasks"]]
+        if todo: record_sitting(out, tasks_done=len(res["tasks"]))  # sittings.csv: when, how far, on what machine
         clock, before = time.time(), float(res.get("wall_s", 0.0))  # a resumed run adds its time to the earlier tasks'
         on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per task
         for t in tqdm(todo, desc=f"zero-shot s{seed}", unit="task", disable=not on_terminal):
