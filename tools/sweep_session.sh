@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A session's share of a long study: a sweep with a deadline, from a frozen copy of the code, and its runs committed.
-#   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 [WORKERS]
+#   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 [WORKERS [SWEEP OPTIONS...]]
+#   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 2 --stage 1   # only stage 1's runs (--only GLOBS too)
 # - The code the runs import, and the manifest, are a git worktree of HEAD in /tmp/sweep_code (edits and exports made
 #   in this checkout during the session do not reach runs started later); results still go to this checkout's results/.
 # - The sweep (`euclid sweep --root results --deadline WHEN --fill-idle`) starts only runs expected to end before WHEN and
@@ -15,20 +16,21 @@ cd "$(dirname "$0")/.."
 manifest=${1:?usage: sweep_session.sh MANIFEST DEADLINE [WORKERS]}
 deadline=${2:?usage: sweep_session.sh MANIFEST DEADLINE [WORKERS]}
 workers=${3:-2}
+shift $(( $# < 3 ? $# : 3 ))  # what is left goes to euclid sweep as it is (--stage, --only)
 [ -f "$manifest" ] || { echo "sweep_session: no manifest $manifest" >&2; exit 2; }
 [ -x .venv/bin/python ] || { echo "sweep_session: no .venv; run bash tools/setup.sh first" >&2; exit 2; }
 exp=$(.venv/bin/python -c "import sys, tomllib; print(tomllib.load(open(sys.argv[1], 'rb'))['id'])" "$manifest")
 here=$(pwd); code=/tmp/sweep_code; logs=/tmp/sweep_session
 mkdir -p "$logs" "results/$exp"
 # check the arguments the way the sweep will before anything starts (bad input: one line, exit 2)
-.venv/bin/python -m euclid_nb.cli sweep "$manifest" --root results --deadline "$deadline" --fill-idle --dry-run > /dev/null
+.venv/bin/python -m euclid_nb.cli sweep "$manifest" --root results --deadline "$deadline" --fill-idle "$@" --dry-run > /dev/null
 git worktree remove --force "$code" 2>/dev/null || rm -rf "$code"
 git worktree prune
 git worktree add -q --detach "$code" HEAD
 echo "sweep_session: code at $(git -C "$code" log --oneline -1)"
 cd "$code"
 PYTHONPATH="$code" MUJOCO_GL=${MUJOCO_GL:-egl} nohup "$here/.venv/bin/python" -m euclid_nb.cli sweep "$code/$manifest" \
-  --root "$here/results" --workers "$workers" --deadline "$deadline" --fill-idle >> "$logs/sweep.log" 2>&1 < /dev/null &
+   --root "$here/results" --workers "$workers" --deadline "$deadline" --fill-idle "$@" >> "$logs/sweep.log" 2>&1 < /dev/null &
 sweep_pid=$!
 echo "sweep_session: sweep pid $sweep_pid (log $logs/sweep.log)"
 cd "$here"
