@@ -4,15 +4,15 @@
 
 # %% ../nbs/03_nets.ipynb #34450881
 from __future__ import annotations
-import math
+import math, warnings
 from pathlib import Path
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
 # %% auto #0
-__all__ = ['orthogonal_init', 'zero_last_layer', 'mlp', 'adam', 'cpu_has_bf16_units', 'resolve_precision', 'autocast',
-           'EnsembleLinear', 'EnsembleLayerNorm', 'EnsembleMLP', 'member_mlp']
+__all__ = ['orthogonal_init', 'zero_last_layer', 'mlp', 'adam', 'cpu_has_bf16_units', 'bf16_emulated', 'resolve_precision',
+           'autocast', 'EnsembleLinear', 'EnsembleLayerNorm', 'EnsembleMLP', 'member_mlp']
 
 # %% ../nbs/03_nets.ipynb #cbda8185
 def orthogonal_init(m: nn.Module):
@@ -60,10 +60,18 @@ def cpu_has_bf16_units() -> bool:
     except OSError: return False
     return "amx_bf16" in flags or "avx512_bf16" in flags
 
+def bf16_emulated(device, # where the networks live (cpu, cuda, cuda:1)
+                 ) -> bool:
+    "Would bf16 run emulated on `device`: a CPU without bf16 matrix units?"
+    return not str(device).startswith("cuda") and not cpu_has_bf16_units()
+
 def resolve_precision(precision: str, # auto | fp32 | bf16
                       device, # where the networks live
                      ) -> str:
-    "`auto` becomes bf16 on CUDA with bf16 support and on CPUs with bf16 matrix units, else fp32."
+    "`auto` becomes bf16 on CUDA with bf16 support and on CPUs with bf16 matrix units, else fp32; bf16 where it is emulated warns."
+    if precision == "bf16" and bf16_emulated(device):
+        warnings.warn("precision bf16 on a CPU without bf16 matrix units (AMX-BF16, AVX512-BF16): torch emulates bf16 here, and "
+                      "an update runs many times slower than in fp32 (tools/bench/bf16_matmul.py measures it); auto picks fp32 here")
     if precision != "auto": return precision
     if str(device).startswith("cuda"): return "bf16" if torch.cuda.is_bf16_supported() else "fp32"
     return "bf16" if cpu_has_bf16_units() else "fp32"

@@ -20,7 +20,7 @@ except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
 # %% auto #0
 __all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'select_runs', 'threads_per_run',
-           'done_summary', 'run_done', 'command', 'parse_deadline', 'sweep', 'adopt']
+           'done_summary', 'run_done', 'command', 'asks_bf16', 'parse_deadline', 'sweep', 'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
 COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set", "stage"}  # stage: a label for reports, runs nothing
@@ -286,8 +286,14 @@ def _end(p, sig=None):
     try: p.wait(timeout=60)
     except subprocess.TimeoutExpired: p.kill(); p.wait()
 
+def asks_bf16(run: Run) -> bool:
+    "Does `run`'s `set` ask for bf16 (`train.precision=bf16` or `planner.precision=bf16`)?"
+    pairs = (s.split("=", 1) for s in run.spec.get("set", []) if "=" in s)
+    return any(k.strip() in ("train.precision", "planner.precision") and v.strip() == "bf16" for k, v in pairs)
+
 class _Pool:
     "The local backend's state: what runs, what waits, and how each run ended."
+    checks_bf16 = True  # a run that asks for bf16 waits where bf16 would be emulated (the Ray backend: its nodes decide)
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int):
         self.m, self.workers, self.retries, self.threads = m, workers, retries, threads
         self.status, self.why, self.tries, self.procs = {}, {}, Counter(), {}
@@ -299,6 +305,7 @@ class _Pool:
         self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
         self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a running run's own frames/s, when it turned out too slow
         self.start_frame = {}  # where a run's train.csv ended when this sweep started it: its own pace is read past it
+        self.no_bf16 = None  # bf16 is emulated on this machine (`nets.bf16_emulated`): read when a run first asks for it
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
 
@@ -331,6 +338,20 @@ class _Pool:
         "With a deadline: read the rates again, now with the run just finished, and price the waiting runs anew."
         if self.deadline is None or self.root is None: return
         self.rates, self.need, self.to_ckpt = rates(self.root, started=True), {}, {}
+
+    def runnable_here(self, r: Run) -> bool:
+        "False (held, and never a head start) for a run that asks for bf16 where bf16 is emulated: there it runs many times slower than fp32."
+        if not (self.checks_bf16 and asks_bf16(r)): return True
+        if self.no_bf16 is None:
+            from .nets import bf16_emulated  # torch only when a run asks for bf16
+            import torch
+            self.no_bf16 = bf16_emulated("cuda" if torch.cuda.is_available() else "cpu")
+        if not self.no_bf16: return True
+        if r.name not in self.held:
+            self.held[r.name] = ("it asks for bf16, and this machine has no bf16 matrix units (AMX-BF16, AVX512-BF16) or GPU: "
+                                 "emulated bf16 runs many times slower than fp32; a machine with them runs it")
+            self.say(f"hold   {r.name}: {self.held[r.name]}")
+        return False
 
     def fits(self, r: Run) -> bool:
         "Without a deadline, always; with one: `r` is expected to end before it (`costs.seconds_left` at its kind's price, +10% and `margin_s`)."
@@ -372,7 +393,7 @@ class _Pool:
 
     def head_start(self, queue: list):
         "`fill_idle`: a slot that no waiting run can use before the deadline starts the first held run that would reach a checkpoint (stopped at the deadline, it keeps it)."
-        ready = [r for r in queue if r.name in self.held and (not r.after or self.status.get(r.after) in ("done", "skipped"))]
+        ready = [r for r in queue if r.name in self.held and self.runnable_here(r) and (not r.after or self.status.get(r.after) in ("done", "skipped"))]
         for r in ready:
             if self.keeps_something(r):
                 queue.remove(r); self.filling.add(r.name); self.start(r)
@@ -414,7 +435,7 @@ class _Pool:
                     if dep in ("failed", "blocked"):
                         queue.remove(r); self.status[r.name] = "blocked"; self.why[r.name] = f"its pre-training {r.after} failed"
                         self.say(f"blocked {r.name}: {self.why[r.name]}")
-                    elif dep in ("done", "skipped") and self.fits(r):  # full: only a head start's slot is free to take
+                    elif dep in ("done", "skipped") and self.runnable_here(r) and self.fits(r):  # full: only a head start's slot is free to take
                         if full: self.give_way(queue)
                         queue.remove(r); self.start(r)
                 if self.fill_idle and self.deadline is not None and len(self.procs) < self.workers and time.time() < self.deadline:

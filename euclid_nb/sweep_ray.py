@@ -63,6 +63,7 @@ class _Task:
 # %% ../nbs/17a_sweep_ray.ipynb #82c44ce2
 class _RayPool(_Pool):
     "The local backend's pool, each attempt a Ray task with `num_cpus` = its threads."
+    checks_bf16 = False  # the driver's CPU says nothing of the nodes' (a bf16 run on a node without bf16 units warns there)
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int, ray, node_cpus: int):
         super().__init__(m, workers, retries, threads)
         self.ray, self.node_cpus, self.task = ray, node_cpus, ray.remote(attempt)

@@ -1,5 +1,6 @@
 "The session tools for long studies: tools/commit_runs.sh commits finished runs one by one, tools/tidy_runs.sh removes starts that kept nothing; all refuse bad input."
 import json, os, shutil, subprocess, sys
+import pytest
 from pathlib import Path
 
 TOOLS = Path(__file__).resolve().parents[1] / "tools"
@@ -39,6 +40,13 @@ def test_session_tools_refuse_bad_input_in_one_line():
                       (["tidy_runs.sh", "study", "--force"], "tidy_runs: --force: the only option is --dry-run")):
         r = subprocess.run(["bash", str(TOOLS / argv[0]), *argv[1:]], capture_output=True, text=True)
         assert r.returncode == 2 and r.stderr.strip() == msg, (r.returncode, r.stderr)
+
+def test_sweep_session_passes_sweep_options_on_and_checks_them_first():
+    "Options after WORKERS go to euclid sweep; its dry-run check refuses a bad one (one line, exit 2) before anything starts."
+    if not (TOOLS.parent / ".venv" / "bin" / "python").exists(): pytest.skip("sweep_session.sh needs the .venv of tools/setup.sh")
+    r = subprocess.run(["bash", str(TOOLS / "sweep_session.sh"), "experiments/smoke.toml", "18:00", "2", "--stage", "9"], capture_output=True, text=True)
+    assert r.returncode == 2 and r.stdout == "", (r.returncode, r.stdout, r.stderr)
+    assert r.stderr.strip().startswith("euclid: error: experiments/smoke.toml: no run matches --stage 9 (3 runs"), r.stderr
 
 def test_tidy_runs_removes_only_starts_that_kept_nothing(tmp_path):
     repo = tmp_path / "repo"; (repo / "tools").mkdir(parents=True)
