@@ -6,13 +6,13 @@ ones resumed or retried, never dropped."""
 
 # %% ../nbs/17_sweep.ipynb #ee9c5a64
 from __future__ import annotations
-import itertools, json, math, os, re, shlex, signal, subprocess, sys, time
+import functools, itertools, json, math, os, re, shlex, signal, subprocess, sys, time
 from collections import Counter
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
-from .config import ConfigError, make_config
+from .config import METHODS, ConfigError, make_config
 from .costs import episode_rate, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
@@ -286,10 +286,16 @@ def _end(p, sig=None):
     try: p.wait(timeout=60)
     except subprocess.TimeoutExpired: p.kill(); p.wait()
 
+@functools.lru_cache(maxsize=None)
+def _precisions(profile: str, sets: tuple, method: str) -> tuple:
+    "`train.precision` and `planner.precision` of the config that `profile`, `method`'s defaults and `sets` make."
+    cfg = make_config(profile, *sets, method=method); return cfg.train.precision, cfg.planner.precision
+
 def asks_bf16(run: Run) -> bool:
-    "Does `run`'s `set` ask for bf16 (`train.precision=bf16` or `planner.precision=bf16`)?"
-    pairs = (s.split("=", 1) for s in run.spec.get("set", []) if "=" in s)
-    return any(k.strip() in ("train.precision", "planner.precision") and v.strip() == "bf16" for k, v in pairs)
+    "Does `run`'s config (its profile, its method's defaults, its `set`) ask for bf16 in `train.precision` or `planner.precision`?"
+    s = run.spec or {}
+    method = s.get("agent") if s.get("agent") in METHODS else "euclid"
+    return "bf16" in _precisions(s.get("profile", "cpu"), tuple(s.get("set", [])), method)
 
 class _Pool:
     "The local backend's state: what runs, what waits, and how each run ended."
