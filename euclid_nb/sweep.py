@@ -13,7 +13,8 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import METHODS, ConfigError, make_config
-from .costs import episode_rate, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint
+from .costs import episode_rate, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config
+import pandas as pd
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
@@ -311,6 +312,7 @@ class _Pool:
         self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
         self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a running run's own frames/s, when it turned out too slow
         self.start_frame = {}  # where a run's train.csv ended when this sweep started it: its own pace is read past it
+        self.waiting = None  # (head start, until when): a run that fits waits for that head start's next checkpoint
         self.no_bf16 = None  # bf16 is emulated on this machine (`nets.bf16_emulated`): read when a run first asks for it
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
@@ -359,14 +361,19 @@ class _Pool:
             self.say(f"hold   {r.name}: {self.held[r.name]}")
         return False
 
+    def need_s(self, r: Run) -> float:
+        "Seconds `r` still needs: at its kind's price (`costs.seconds_left`), or at its own rate where an earlier start ran slower; nan: unpriced."
+        if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
+            self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
+        need = self.need[r.name]
+        if r.name in self.own_fps:  # it ran slower than its kind's price said: its own rate, measured in an earlier start
+            need = max(0 if math.isnan(need) else need, max(run_frames(r.spec) - frames_reached(r.out), 0) / self.own_fps[r.name])
+        return need
+
     def fits(self, r: Run) -> bool:
         "Without a deadline, always; with one: `r` is expected to end before it (`costs.seconds_left` at its kind's price, +10% and `margin_s`)."
         if self.deadline is None: return True
-        if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
-            self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
-        need, left = self.need[r.name], self.deadline - time.time()
-        if r.name in self.own_fps:  # it ran slower than its kind's price said: its own rate, measured in an earlier start
-            need = max(0 if math.isnan(need) else need, max(run_frames(r.spec) - frames_reached(r.out), 0) / self.own_fps[r.name])
+        need, left = self.need_s(r), self.deadline - time.time()
         if not math.isnan(need) and need * 1.1 + self.margin_s <= left: return True
         if r.name not in self.held:  # say it once
             self.held[r.name] = ("no finished run of its kind to say how long it takes" if math.isnan(need) else
@@ -409,12 +416,39 @@ class _Pool:
             self.idle_said = True
             self.say(f"idle   no head start: none of the {len(ready)} held run(s) would reach a checkpoint before the deadline")
 
-    def give_way(self, queue: list):
-        "Stop a head start (it keeps its checkpoint) so that a run which fits gets its slot; it goes back to the front of `queue`."
-        name = next(iter(self.filling)); self.filling.discard(name)
-        p, log, t0, r = self.procs.pop(name)
-        _end(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); self.to_ckpt.pop(name, None); queue.insert(0, r)
-        self.say(f"pause  {name}: its slot goes to a run that fits; it resumes from its checkpoint")
+    def unsaved(self, name: str) -> tuple:
+        "A running run's (frame its last checkpoint kept, frames since, seconds to its next): one every `checkpoint_every_frames` past its start, at its own rate (0 s: no rate yet; zero-shot: None, 0, 0)."
+        r = self.procs[name][3]; start = self.start_frame.get(name, 0)
+        if r.spec["command"] == "zero-shot": return None, 0, 0.0  # it keeps each task's returns as it goes
+        try: frame = int(pd.read_csv(r.out / "train.csv", usecols=["frame"]).frame.max())
+        except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): frame = start
+        every = spec_config(r.spec).train.checkpoint_every_frames
+        done = max(frame - start, 0); kept = start + done // every * every; lost = done - (kept - start)
+        own = self.own_rate(r)
+        return kept, lost, ((every - lost) / own[0] if lost and own and own[0] > 0 else 0.0)
+
+    def give_way(self, queue: list, r: Run) -> bool:
+        "Stop a head start (it keeps its checkpoint) so that `r`, a run which fits, gets its slot; False while `r` waits for the head start's next checkpoint (if it still fits after)."
+        now = time.time()
+        if self.waiting and self.waiting[0] in self.filling:
+            if now < self.waiting[1]: return False
+            name = self.waiting[0]  # waited once: it gives way now, whether or not its checkpoint came
+        else:
+            name = next(iter(self.filling))
+            kept, lost, wait = self.unsaved(name)
+            if wait and self.need_s(r) * 1.1 + self.margin_s <= self.deadline - now - wait * 1.2:  # 20%: the checkpoint comes at an episode's end
+                self.waiting = (name, now + wait * 1.2)
+                self.say(f"wait   {r.name}: the head start {name} keeps its last {lost} frames at its next checkpoint, in about "
+                         f"{wait / 60:.1f} min; it gives way then")
+                return False
+        self.waiting = None; self.filling.discard(name)
+        kept = self.unsaved(name)[0]
+        p, log, t0, hs = self.procs.pop(name)
+        _end(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); self.to_ckpt.pop(name, None); queue.insert(0, hs)
+        self.say(f"pause  {name}: its slot goes to a run that fits; " +
+                 ("it keeps the tasks it finished" if kept is None else f"it resumes from its checkpoint at frame {kept}" if kept else
+                  "it had no checkpoint yet and starts again from frame 0"))
+        return True
 
     def stop(self, sig):
         "Send `sig` to every run and wait for it to end (SIGKILL after 60 s)."
@@ -442,7 +476,7 @@ class _Pool:
                         queue.remove(r); self.status[r.name] = "blocked"; self.why[r.name] = f"its pre-training {r.after} failed"
                         self.say(f"blocked {r.name}: {self.why[r.name]}")
                     elif dep in ("done", "skipped") and self.runnable_here(r) and self.fits(r):  # full: only a head start's slot is free to take
-                        if full: self.give_way(queue)
+                        if full and not self.give_way(queue, r): break  # it waits for the head start's next checkpoint
                         queue.remove(r); self.start(r)
                 if self.fill_idle and self.deadline is not None and len(self.procs) < self.workers and time.time() < self.deadline:
                     self.head_start(queue)  # not after the deadline: each start would be stopped at once, one held run after another
