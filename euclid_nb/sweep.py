@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import METHODS, ConfigError, make_config
-from .costs import episode_rate, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config
+from .costs import episode_rate, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config, spec_kind
 import pandas as pd
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
@@ -311,6 +311,7 @@ class _Pool:
         self.fill_idle, self.filling = False, set()  # `--fill-idle`: head starts in slots no run can use before the deadline
         self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
         self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a running run's own frames/s, when it turned out too slow
+        self.kind_fps, self.frames_left, self.kinds = {}, {}, {}  # the slowest such rate of each kind (it prices the kind's waiting runs); frames to go
         self.start_frame = {}  # where a run's train.csv ended when this sweep started it: its own pace is read past it
         self.waiting = None  # (head start, until when): a run that fits waits for that head start's next checkpoint
         self.no_bf16 = None  # bf16 is emulated on this machine (`nets.bf16_emulated`): read when a run first asks for it
@@ -361,13 +362,20 @@ class _Pool:
             self.say(f"hold   {r.name}: {self.held[r.name]}")
         return False
 
+    def kind(self, r: Run) -> tuple:
+        "`costs.spec_kind` of `r` (with its pre-training's), as a key; once per run (it builds the config)."
+        if r.name not in self.kinds:
+            p = self.by_name.get(r.after); self.kinds[r.name] = tuple(sorted(spec_kind(r.spec, p.spec if p else None).items()))
+        return self.kinds[r.name]
+
     def need_s(self, r: Run) -> float:
-        "Seconds `r` still needs: at its kind's price (`costs.seconds_left`), or at its own rate where an earlier start ran slower; nan: unpriced."
+        "Seconds `r` still needs: at its kind's price (`costs.seconds_left`), or at the rate a run of its kind (itself first) ran at in this sweep, if slower; nan: unpriced."
         if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
             self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
+            self.frames_left[r.name] = max(run_frames(r.spec) - frames_reached(r.out), 0)
         need = self.need[r.name]
-        if r.name in self.own_fps:  # it ran slower than its kind's price said: its own rate, measured in an earlier start
-            need = max(0 if math.isnan(need) else need, max(run_frames(r.spec) - frames_reached(r.out), 0) / self.own_fps[r.name])
+        if r.spec["command"] != "zero-shot" and (fps := self.own_fps.get(r.name) or (self.kind_fps and self.kind_fps.get(self.kind(r)))):
+            need = max(0 if math.isnan(need) else need, self.frames_left[r.name] / fps)  # it, or its kind, runs slower here than the price says
         return need
 
     def fits(self, r: Run) -> bool:
@@ -394,7 +402,8 @@ class _Pool:
             fps, frame = own
             need, left = max(run_frames(r.spec) - frame, 0) / fps, self.deadline - time.time()
             if need * 1.1 + self.margin_s > left:
-                self.own_fps[name] = fps; self.filling.add(name)
+                self.own_fps[name] = fps; self.filling.add(name); k = self.kind(r)
+                self.kind_fps[k] = min(fps, self.kind_fps.get(k, fps))  # a fresh run of its kind would be as slow: not one to swap in
                 self.say(f"slow   {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
                          "left; it goes on as a head start and gives way to a run that fits")
 
@@ -439,7 +448,7 @@ class _Pool:
             if wait and self.need_s(r) * 1.1 + self.margin_s <= self.deadline - now - wait * 1.2:  # 20%: the checkpoint comes at an episode's end
                 self.waiting = (name, now + wait * 1.2)
                 self.say(f"wait   {r.name}: the head start {name} keeps its last {lost} frames at its next checkpoint, in about "
-                         f"{wait / 60:.1f} min; it gives way then")
+                         + (f"{wait / 60:.0f} min" if wait >= 120 else f"{wait:.0f} s") + "; it gives way then")
                 return False
         self.waiting = None; self.filling.discard(name)
         kept = self.unsaved(name)[0]
