@@ -14,7 +14,8 @@ from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
 __all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'rates', 'price',
-           'zero_shot_frames', 'run_frames', 'frames_reached', 'seconds_left', 'seconds_to_checkpoint', 'plan']
+           'zero_shot_frames', 'run_frames', 'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint',
+           'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -144,15 +145,20 @@ def frames_reached(out: Path) -> int:
     try: return int(pd.read_csv(t).frame.max())
     except (ValueError, AttributeError, pd.errors.EmptyDataError): return 0
 
+def frames_left(run, # a `sweep.Run`
+                parent=None, # its pre-training's `Run`, for a zero-shot run (its heads)
+               ) -> int:
+    "The frames `run` still makes: `run_frames` less its checkpoint's `frames_reached` (a zero-shot run: all of them)."
+    total = run_frames(run.spec, parent.spec if parent else None)
+    return total if run.spec["command"] == "zero-shot" else max(total - frames_reached(run.out), 0)
+
 def seconds_left(run, # a `sweep.Run`
                  r: pd.DataFrame, # from `rates`
                  parent=None, # its pre-training's `Run`, for a fine-tuning or zero-shot run
                 ) -> float:
     "Wall-clock seconds `run` still needs at the rate of its kind (nan when no finished run prices it)."
-    total = run_frames(run.spec, parent.spec if parent else None)
-    left = total if run.spec["command"] == "zero-shot" else max(total - frames_reached(run.out), 0)
     rate, _ = price(r, spec_kind(run.spec, parent.spec if parent else None))
-    return left / rate if rate > 0 else float("nan")
+    return frames_left(run, parent) / rate if rate > 0 else float("nan")
 
 def seconds_to_checkpoint(run, # a `sweep.Run`
                           r: pd.DataFrame, # from `rates`
@@ -164,7 +170,7 @@ def seconds_to_checkpoint(run, # a `sweep.Run`
         frames = run_frames({**spec, "tasks": (spec.get("tasks") or DOMAINS[spec["domain"]])[:1]}, pspec)
     else:
         every = spec_config(spec).train.checkpoint_every_frames
-        frames = min(every, max(run_frames(spec) - frames_reached(run.out), 0))
+        frames = min(every, frames_left(run, parent))
     rate, _ = price(r, spec_kind(spec, pspec))
     return frames / rate if rate > 0 else float("nan")
 

@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import METHODS, ConfigError, make_config
-from .costs import episode_rate, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config, spec_kind
+from .costs import episode_rate, frames_left, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config, spec_kind
 import pandas as pd
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
@@ -310,8 +310,8 @@ class _Pool:
         self.root = None  # the run store that `rates` reads (set with the deadline)
         self.fill_idle, self.filling = False, set()  # `--fill-idle`: head starts in slots no run can use before the deadline
         self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
-        self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a running run's own frames/s, when it turned out too slow
-        self.kind_fps, self.frames_left, self.kinds = {}, {}, {}  # the slowest such rate of each kind (it prices the kind's waiting runs); frames to go
+        self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a run's own frames/s, once it turned out too slow (then at each check)
+        self.kind_fps, self.to_go, self.kinds = {}, {}, {}  # the slowest timed rate of each kind (it prices the kind's waiting runs); frames to go
         self.start_frame = {}  # where a run's train.csv ended when this sweep started it: its own pace is read past it
         self.waiting = None  # (head start, until when): a run that fits waits for that head start's next checkpoint
         self.no_bf16 = None  # bf16 is emulated on this machine (`nets.bf16_emulated`): read when a run first asks for it
@@ -372,10 +372,10 @@ class _Pool:
         "Seconds `r` still needs: at its kind's price (`costs.seconds_left`), or at the rate a run of its kind (itself first) ran at in this sweep, if slower; nan: unpriced."
         if r.name not in self.need:  # once per run (and again after a failed attempt): the queue is checked 5 times a second
             self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
-            self.frames_left[r.name] = max(run_frames(r.spec) - frames_reached(r.out), 0)
+            self.to_go[r.name] = frames_left(r, self.by_name.get(r.after))
         need = self.need[r.name]
         if r.spec["command"] != "zero-shot" and (fps := self.own_fps.get(r.name) or (self.kind_fps and self.kind_fps.get(self.kind(r)))):
-            need = max(0 if math.isnan(need) else need, self.frames_left[r.name] / fps)  # it, or its kind, runs slower here than the price says
+            need = max(0 if math.isnan(need) else need, self.to_go[r.name] / fps)  # it, or its kind, runs slower here than the price says
         return need
 
     def fits(self, r: Run) -> bool:
@@ -385,7 +385,8 @@ class _Pool:
         if not math.isnan(need) and need * 1.1 + self.margin_s <= left: return True
         if r.name not in self.held:  # say it once
             self.held[r.name] = ("no finished run of its kind to say how long it takes" if math.isnan(need) else
-                                 f"needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min left before the deadline")
+                                 f"needs about {need / 60:.0f} min ({(need * 1.1 + self.margin_s) / 60:.0f} with the 10% and "
+                                 f"{self.margin_s:.0f} s margin), {max(left, 0) / 60:.0f} min left before the deadline")
             self.say(f"hold   {r.name}: {self.held[r.name]}")
         return False
 
@@ -394,18 +395,29 @@ class _Pool:
         return episode_rate(r.out, last=5, after=self.start_frame.get(r.name, 0))
 
     def overdue(self):
-        "With a deadline, once a minute: a run whose own rate says it ends after the deadline becomes a head start, so a run that fits can take its slot."
-        if self.deadline is None or time.time() - self.checked < self.check_every_s: return
-        self.checked = time.time()
+        "With a deadline, once a minute: a run whose own rate says it ends after the deadline becomes a head start (a run that fits can take its slot); a head start whose rate says it ends before stops being one."
+        if self.deadline is None or (now := time.time()) >= self.deadline or now - self.checked < self.check_every_s: return
+        self.checked = now  # (at the deadline every run would be "slow": they all stop now)
         for name, (p, log, t0, r) in self.procs.items():
-            if name in self.filling or r.spec["command"] == "zero-shot" or not (own := self.own_rate(r)) or own[0] <= 0: continue
+            if r.spec["command"] == "zero-shot" or not (own := self.own_rate(r)) or own[0] <= 0: continue
             fps, frame = own
             need, left = max(run_frames(r.spec) - frame, 0) / fps, self.deadline - time.time()
-            if need * 1.1 + self.margin_s > left:
-                self.own_fps[name] = fps; self.filling.add(name); k = self.kind(r)
-                self.kind_fps[k] = min(fps, self.kind_fps.get(k, fps))  # a fresh run of its kind would be as slow: not one to swap in
-                self.say(f"slow   {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
-                         "left; it goes on as a head start and gives way to a run that fits")
+            late, k = need * 1.1 + self.margin_s > left, self.kind(r)
+            if late == (name in self.filling):
+                if name in self.own_fps: self.own_fps[name] = fps; self.retime(k)  # still slow: at its latest rate
+                continue
+            self.own_fps[name] = fps; self.retime(k)
+            if late: self.filling.add(name)
+            else: self.filling.discard(name)
+            self.say((f"slow   {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
+                      "left; it goes on as a head start and gives way to a run that fits") if late else
+                     (f"on time {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
+                      "left; it is no longer a head start, and keeps its slot"))
+
+    def retime(self, k: tuple):
+        "`kind_fps[k]`: the slowest own rate of the runs of kind `k` timed in this sweep (a fresh run of the kind would be as slow: not one to swap in)."
+        fps = [v for n, v in self.own_fps.items() if self.kind(self.by_name[n]) == k]
+        if fps: self.kind_fps[k] = min(fps)
 
     def keeps_something(self, r: Run) -> bool:
         "A head start is worth its slot if it reaches its first checkpoint before the deadline (`seconds_to_checkpoint`, +10% and `margin_s`; unpriced: yes)."
@@ -429,11 +441,10 @@ class _Pool:
         "A running run's (frame its last checkpoint kept, frames since, seconds to its next): one every `checkpoint_every_frames` past its start, at its own rate (0 s: no rate yet; zero-shot: None, 0, 0)."
         r = self.procs[name][3]; start = self.start_frame.get(name, 0)
         if r.spec["command"] == "zero-shot": return None, 0, 0.0  # it keeps each task's returns as it goes
-        try: frame = int(pd.read_csv(r.out / "train.csv", usecols=["frame"]).frame.max())
-        except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): frame = start
+        own = self.own_rate(r)  # (frames/s, its last frame); before 3 episodes of this sitting, the frame its checkpoint has
+        frame = own[1] if own else frames_reached(r.out)
         every = spec_config(r.spec).train.checkpoint_every_frames
         done = max(frame - start, 0); kept = start + done // every * every; lost = done - (kept - start)
-        own = self.own_rate(r)
         return kept, lost, ((every - lost) / own[0] if lost and own and own[0] > 0 else 0.0)
 
     def give_way(self, queue: list, r: Run) -> bool:
@@ -442,6 +453,7 @@ class _Pool:
         if self.waiting and self.waiting[0] in self.filling:
             if now < self.waiting[1]: return False
             name = self.waiting[0]  # waited once: it gives way now, whether or not its checkpoint came
+            kept = self.unsaved(name)[0]
         else:
             name = next(iter(self.filling))
             kept, lost, wait = self.unsaved(name)
@@ -451,7 +463,6 @@ class _Pool:
                          + (f"{wait / 60:.0f} min" if wait >= 120 else f"{wait:.0f} s") + "; it gives way then")
                 return False
         self.waiting = None; self.filling.discard(name)
-        kept = self.unsaved(name)[0]
         p, log, t0, hs = self.procs.pop(name)
         _end(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); self.to_ckpt.pop(name, None); queue.insert(0, hs)
         self.say(f"pause  {name}: its slot goes to a run that fits; " +
