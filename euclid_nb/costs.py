@@ -13,9 +13,9 @@ from .config import ConfigError, make_config
 from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
-__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'rates', 'price',
-           'zero_shot_frames', 'run_frames', 'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint',
-           'plan']
+__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'machine_name',
+           'this_machine', 'run_machine', 'rates', 'price', 'speed_factor', 'zero_shot_frames', 'run_frames',
+           'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -86,11 +86,30 @@ def episode_rate(d: Path, # a run folder, finished or not
     if last: learning = learning.tail(last)
     return (float(learning.fps.median()), int(t.frame.iloc[-1])) if len(learning) >= 3 else None
 
+def machine_name(info: dict, # `rundir.machine_info`'s fields, or a row of a run's sittings.csv
+                ) -> str:
+    "A machine as pricing tells them apart: its CPU model and bf16 units, and its GPU if it has one."
+    name = f"{info.get('cpu') or '?'}, {info.get('bf16_units') or '?'} bf16 units"
+    return f"{name}, {info['gpu']}" if info.get("gpu") else name
+
+def this_machine() -> str:
+    "`machine_name` of the machine this runs on."
+    from euclid_nb.rundir import machine_info  # torch: the GPU's name
+    return machine_name(machine_info())
+
+def run_machine(d: Path) -> str | None:
+    "The machine a run was made on (`machine_name` of its sittings.csv's rows): None if unrecorded (runs before 2026-12-20), 'mixed' if its sittings differ."
+    try: s = pd.read_csv(Path(d) / "sittings.csv", dtype=str, keep_default_na=False)
+    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None
+    names = {machine_name(row) for row in s.to_dict("records")}
+    return names.pop() if len(names) == 1 else "mixed" if names else None
+
 def rates(root="results", # a run store: every folder below it with a done.json (a zero-shot run: its zero_shot.json) counts
           threads: int | None = 1, # only runs made with this many threads (None: all)
           started: bool = False, # also the unfinished runs with a checkpoint, at their episodes' rate (`episode_rate`)
+          here: str | None = None, # the machine to price for (`this_machine()`): a `here` column marks the runs made on it
          ) -> pd.DataFrame:
-    "One row per finished (and, if `started`, unfinished) run under `root` made with `threads` threads: its kind, threads, frames/s."
+    "One row per finished (and, if `started`, unfinished) run under `root` made with `threads` threads: its kind, threads, frames/s, machine."
     from euclid_nb.results import find_runs
     rows = []
     for r in find_runs(root).itertuples():
@@ -100,8 +119,10 @@ def rates(root="results", # a run store: every folder below it with a done.json 
         n = (cfg.get("train") or {}).get("threads")
         if threads is not None and n != threads: continue
         rate = wall_rate(d) if done else (episode_rate(d) or (None,))[0]
-        if rate: rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done})
-    return pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished"])
+        if rate: rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d)})
+    out = pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished", "machine"])
+    if here is not None: out["here"] = out.machine == here
+    return out
 
 # %% ../nbs/17b_costs.ipynb #126c624e
 def price(r: pd.DataFrame, # from `rates`
@@ -111,16 +132,32 @@ def price(r: pd.DataFrame, # from `rates`
     done = r[r.finished.astype(bool)] if "finished" in r else r
     same = lambda r, *keys: r[np.logical_and.reduce([r[c] == kind[c] for c in keys])] if len(r) else r
     base, kind_keys = ("profile", "precision", "compile"), ("method", "mode", "explore", "heads", "separate")
-    runs = lambda use: f"{len(use)} run{'s' * (len(use) != 1)}"
-    if len(use := same(done, *base, *kind_keys)): return float(use.wall_fps.median()), f"same kind ({runs(use)})"
+    runs = lambda n: f"{n} run{'s' * (n != 1)}"
+    def at(use, how, note=""):  # this machine's runs among `use` if it has any, else all of them at its speed
+        if "here" in use and len(mine := use[use.here.astype(bool)]): return float(mine.wall_fps.median()), f"{how}, this machine ({runs(len(mine))}{note})"
+        rate, how = float(use.wall_fps.median()), f"{how} ({runs(len(use))}{note})"
+        if not (f := speed_factor(r)): return rate, how
+        return rate * f[0], f"{how} x {f[0]:.2f}, this machine's speed ({runs(f[1])})"
+    if len(use := same(done, *base, *kind_keys)): return at(use, "same kind")
     if len(use := same(r[~r.index.isin(done.index)], *base, *kind_keys)):  # started, unfinished: their episodes' rate
-        return float(use.wall_fps.median()), f"same kind, unfinished ({runs(use)}, episodes only)"
+        return at(use, "same kind, unfinished", ", episodes only")
     for keys, how in ((("method", "mode", "heads"), "same method, mode, heads"), (("method", "mode"), "same method and mode")):
-        if len(use := same(done, *base, *keys)): return float(use.wall_fps.median()), f"{how} ({runs(use)})"
+        if len(use := same(done, *base, *keys)): return at(use, how)
     if kind["mode"] == "zero_shot":  # no zero-shot run yet: a fine-tuning plans the same way and learns too
         rate, how = price(r, {**kind, "mode": "finetune"})
         return rate, (f"fine-tuning's rate, an over-estimate: {how}" if not math.isnan(rate) else how)
     return float("nan"), "no finished run"
+
+def speed_factor(r: pd.DataFrame, # from `rates` with `here`
+                ) -> tuple[float, int] | None:
+    "(this machine's speed against the others', the runs it rests on): the median, over finished runs made here, of each one's rate over its kind's median elsewhere; None without such a run."
+    if "here" not in r or not len(r): return None
+    done = r[r.finished.astype(bool)] if "finished" in r else r
+    here = done.here.astype(bool)
+    elsewhere = done[~here].groupby(KIND, sort=False).wall_fps.median()  # heads: 1, 4 or '-' (no order)
+    ratios = [row.wall_fps / elsewhere[k] for row in done[here].itertuples()
+              if (k := tuple(getattr(row, c) for c in KIND)) in elsewhere.index]
+    return (float(np.median(ratios)), len(ratios)) if ratios else None
 
 def zero_shot_frames(heads: int, # policies it plans with (a DDPG agent: 1)
                      tasks, # the tasks it measures
@@ -178,10 +215,11 @@ def seconds_to_checkpoint(run, # a `sweep.Run`
 def plan(manifest, # a TOML manifest
          root="results", # the run store: its finished runs give the rates, and its folders what is done
          workers: int = 2, # runs at a time
+         here: str | None = "this", # the machine it prices for (`rates`; "this": `this_machine()`; None: no machine rule)
         ) -> pd.DataFrame:
     "A manifest's runs grouped by stage and kind in the order they go: runs, frames, finished, the rate used, core- and machine-hours."
     from euclid_nb.sweep import load_manifest, run_done
-    r, rows = rates(root, started=True), {}
+    r, rows = rates(root, started=True, here=this_machine() if here == "this" else here), {}
     runs = load_manifest(manifest, root).runs
     by_name = {x.name: x for x in runs}
     for run in runs:

@@ -13,7 +13,8 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import METHODS, ConfigError, make_config
-from .costs import episode_rate, frames_left, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config, spec_kind
+from .costs import (episode_rate, frames_left, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config,
+                             spec_kind, this_machine)
 import pandas as pd
 from .rundir import RunError, RunInterrupted, Terminated, finished
 try: import tomllib
@@ -301,13 +302,14 @@ def asks_bf16(run: Run) -> bool:
 class _Pool:
     "The local backend's state: what runs, what waits, and how each run ended."
     checks_bf16 = True  # a run that asks for bf16 waits where bf16 would be emulated (the Ray backend: its nodes decide)
+    prices_here = True  # a deadline prices runs at this machine's speed (`costs.this_machine`; the Ray backend: its nodes run them)
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int):
         self.m, self.workers, self.retries, self.threads = m, workers, retries, threads
         self.status, self.why, self.tries, self.procs = {}, {}, Counter(), {}
         self.deadline, self.rates, self.held, self.need = None, None, {}, {}  # `--deadline`: start only runs that end before it
         self.by_name = {x.name: x for x in m.runs}  # a run's parent, for its kind
         self.margin_s = 60  # what a run's start and its last checkpoint add to the estimate, besides 10%
-        self.root = None  # the run store that `rates` reads (set with the deadline)
+        self.root, self.here = None, None  # the run store that `rates` reads, and the machine it prices for (set with the deadline)
         self.fill_idle, self.filling = False, set()  # `--fill-idle`: head starts in slots no run can use before the deadline
         self.to_ckpt, self.idle_said = {}, False  # a head start's seconds to its first checkpoint; "slot left idle" said once
         self.own_fps, self.checked, self.check_every_s = {}, 0.0, 60  # a run's own frames/s, once it turned out too slow (then at each check)
@@ -346,7 +348,7 @@ class _Pool:
     def reprice(self):
         "With a deadline: read the rates again, now with the run just finished, and price the waiting runs anew."
         if self.deadline is None or self.root is None: return
-        self.rates, self.need, self.to_ckpt = rates(self.root, started=True), {}, {}
+        self.rates, self.need, self.to_ckpt = rates(self.root, started=True, here=self.here), {}, {}
 
     def runnable_here(self, r: Run) -> bool:
         "False (held, and never a head start) for a run that asks for bf16 where bf16 is emulated: there it runs many times slower than fp32."
@@ -565,9 +567,11 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     m, t = pool.m, pool.threads
     pool.say(f"{len(m.runs)} runs, {pool.workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
     if deadline is not None:
-        pool.deadline, pool.root, pool.rates = deadline, root, rates(root, started=True)
+        pool.deadline, pool.root, pool.here = deadline, root, this_machine() if pool.prices_here else None
+        pool.rates = rates(root, started=True, here=pool.here)
         pool.say(f"deadline {time.strftime('%Y-%m-%d %H:%M', time.localtime(deadline))}: starting only runs that end before it, "
                  f"priced at the rates of {pool.rates.finished.sum()} finished runs under {root}"
+                 + (f" ({pool.rates.here.sum()} made on this machine, {pool.here})" if pool.here else "")
                  + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, which price only a kind with no finished run)" if not pool.rates.finished.all() else ""))
     for r in m.runs:
         if _finished(r, m.id): pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")

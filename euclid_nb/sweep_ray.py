@@ -64,6 +64,7 @@ class _Task:
 class _RayPool(_Pool):
     "The local backend's pool, each attempt a Ray task with `num_cpus` = its threads."
     checks_bf16 = False  # the driver's CPU says nothing of the nodes' (a bf16 run on a node without bf16 units warns there)
+    prices_here = False  # nor of their speed: a deadline prices runs at the rates of all finished runs
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int, ray, node_cpus: int):
         super().__init__(m, workers, retries, threads)
         self.ray, self.node_cpus, self.task = ray, node_cpus, ray.remote(attempt)
