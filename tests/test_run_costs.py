@@ -80,3 +80,16 @@ def test_update_rewrites_only_the_plan_block(tmp_path):
     assert doc.read_text() == "no markers\n"
     r = subprocess.run(cmd[:2] + ["--update", str(doc)], capture_output=True, text=True, cwd=ROOT)
     assert r.returncode == 2 and "--update goes with --plan" in r.stderr
+
+@pytest.mark.parametrize("args, says", [
+    (["--root", "{tmp}/nope"], "--root {tmp}/nope: no such folder"),
+    (["--root", "{tmp}"], "no finished run with learning episodes under {tmp}"),
+    (["--plan", "{tmp}/nope.toml"], "cannot read the manifest {tmp}/nope.toml"),
+    (["--plan", "{tmp}/bad.toml", "--root", "{tmp}"], "command must be one of train, pretrain, finetune, zero-shot, got 'bogus'"),
+    (["--plan", "{tmp}/bad.toml", "--workers", "0"], "argument --workers: must be an int > 0, got '0'"),
+])
+def test_bad_input_is_one_line_and_exit_2(tmp_path, args, says):
+    (tmp_path / "bad.toml").write_text('id = "bad"\n[[runs]]\ncommand = "bogus"\n')
+    r = subprocess.run([sys.executable, str(ROOT / "tools" / "run_costs.py"), *(a.format(tmp=tmp_path) for a in args)],
+                       capture_output=True, text=True, cwd=ROOT)
+    assert r.returncode == 2 and says.format(tmp=tmp_path) in r.stderr and "Traceback" not in r.stderr, r.stderr

@@ -17,7 +17,9 @@ With --plan: the manifest's runs, grouped by stage (each [[runs]] table's `stage
 wall-clock rate of the finished runs of its kind (one thread each, two side by side, the same profile, precision and
 planner compile): frames over wall seconds once the run learns, evaluations, head selection and snapshots included
 (`euclid_nb.costs.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
-then same method and mode), and says so. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
+then same method and mode), and says so. Each is priced for this machine: at the rate of the runs of the kind made on
+it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`); the
+`rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
 Zero-shot runs (every head on every task, planning only) are priced at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
 `core_hours_left` leaves out the finished runs.
@@ -28,12 +30,14 @@ import argparse, json, sys
 from datetime import datetime, timezone
 from pathlib import Path
 import pandas as pd
+from euclid_nb.config import ConfigError
 from euclid_nb.costs import plan, run_kind  # the pricing lives in the library (nbs/17b_costs.ipynb); `euclid sweep --deadline` uses it too
 from euclid_nb.results import find_runs
 
 def costs(root="results", experiments=None) -> pd.DataFrame:
     "One row per kind of run: runs, median and range of their episodes' frames/s, hours per 100k frames."
     rows = []
+    if not Path(root).is_dir(): raise ConfigError(f"--root {root}: no such folder")
     for r in find_runs(root, experiments).itertuples():
         d = Path(r.run)
         if not (d / "done.json").exists() or not (d / "train.csv").exists(): continue
@@ -41,6 +45,7 @@ def costs(root="results", experiments=None) -> pd.DataFrame:
         t = t[t.updates > 0].iloc[1:]  # once learning runs (the random seed frames are much faster)
         if len(t) < 2: continue
         rows.append({**run_kind(json.loads((d / "config.json").read_text())), "fps": t.fps.median()})
+    if not rows: raise ConfigError(f"no finished run with learning episodes under {root}" + (f" in {', '.join(experiments)}" if experiments else ""))
     g = pd.DataFrame(rows).groupby(["method", "mode", "explore", "heads", "profile", "precision", "compile"]).fps
     out = g.agg(runs="count", fps_median="median", fps_min="min", fps_max="max").reset_index()
     out["hours_per_100k_frames"] = (100_000 / out.fps_median / 3600).round(1)
@@ -65,17 +70,14 @@ def update(path: Path, manifest: str, block: str) -> None:
     head, rest = text.split(start, 1)
     path.write_text(f"{head}{start}\n{block}\n{end}{rest.split(end, 1)[1]}")
 
-if __name__ == "__main__":
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
-    ap.add_argument("--root", default="results")
-    ap.add_argument("--experiments", default=None, help="comma-separated experiment ids (default: every run)")
-    ap.add_argument("--plan", default=None, help="a manifest: the cost of its runs at the measured rates")
-    ap.add_argument("--workers", type=int, default=2, help="runs at a time (--plan)")
-    ap.add_argument("--markdown", action="store_true", help="print the plan as a markdown table")
-    ap.add_argument("--update", default=None, metavar="FILE", help="write the markdown plan into FILE between its plan markers (--plan)")
-    a = ap.parse_args()
-    if a.update and not a.plan: ap.error("--update goes with --plan")
-    if a.update and not Path(a.update).is_file(): ap.error(f"--update: no file {a.update}")
+def positive_int(s: str) -> int:
+    "An argparse type: an int of at least 1."
+    try: n = int(s)
+    except ValueError: n = 0
+    if n < 1: raise argparse.ArgumentTypeError(f"must be an int > 0, got {s!r}")
+    return n
+
+def main(a, ap) -> None:
     if a.plan:
         p = plan(a.plan, a.root, a.workers)
         if a.update:
@@ -88,3 +90,18 @@ if __name__ == "__main__":
             print(f"\n{totals(p, a.workers)}")
     else:
         print(costs(a.root, a.experiments.split(",") if a.experiments else None).to_string(index=False))
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[1])
+    ap.add_argument("--root", default="results")
+    ap.add_argument("--experiments", default=None, help="comma-separated experiment ids (default: every run)")
+    ap.add_argument("--plan", default=None, help="a manifest: the cost of its runs at the measured rates")
+    ap.add_argument("--workers", type=positive_int, default=2, help="runs at a time (--plan)")
+    ap.add_argument("--markdown", action="store_true", help="print the plan as a markdown table")
+    ap.add_argument("--update", default=None, metavar="FILE", help="write the markdown plan into FILE between its plan markers (--plan)")
+    a = ap.parse_args()
+    if a.update and not a.plan: ap.error("--update goes with --plan")
+    if a.update and not Path(a.update).is_file(): ap.error(f"--update: no file {a.update}")
+    try: main(a, ap)
+    except (ConfigError, ValueError) as e:  # a bad manifest, root or experiment id (`find_runs`): one line, exit 2 as argparse's
+        print(f"run_costs: {e}", file=sys.stderr); sys.exit(2)
