@@ -37,6 +37,8 @@ def render(nb_path=ROOT / "nbs" / "index.ipynb") -> str:
     return HEADER + "\n\n".join(out) + "\n"
 
 if __name__ == "__main__":
+    if bad := [a for a in sys.argv[1:] if a != "--check"]:  # before anything is written
+        print(f"make_readme: unknown argument {bad[0]!r}; usage: python tools/make_readme.py [--check]", file=sys.stderr); sys.exit(2)
     txt, readme = render(), ROOT / "README.md"
     if "--check" in sys.argv:
         ok = readme.exists() and readme.read_text() == txt
