@@ -376,7 +376,7 @@ class _Pool:
             self.need[r.name] = seconds_left(r, self.rates, self.by_name.get(r.after))
             self.to_go[r.name] = frames_left(r, self.by_name.get(r.after))
         need = self.need[r.name]
-        if r.spec["command"] != "zero-shot" and (fps := self.own_fps.get(r.name) or (self.kind_fps and self.kind_fps.get(self.kind(r)))):
+        if r.spec["command"] != "zero-shot" and (fps := self.own_fps.get(r.name) or self.kind_fps.get(self.kind(r))):
             need = max(0 if math.isnan(need) else need, self.to_go[r.name] / fps)  # it, or its kind, runs slower here than the price says
         return need
 
@@ -405,10 +405,9 @@ class _Pool:
             fps, frame = own
             need, left = max(run_frames(r.spec) - frame, 0) / fps, self.deadline - time.time()
             late, k = need * 1.1 + self.margin_s > left, self.kind(r)
-            if late == (name in self.filling):
-                if name in self.own_fps: self.own_fps[name] = fps; self.retime(k)  # still slow: at its latest rate
-                continue
-            self.own_fps[name] = fps; self.retime(k)
+            same = late == (name in self.filling)
+            if not same or name in self.own_fps: self.own_fps[name] = fps; self.retime(k)  # a timed run: at its latest rate
+            if same: continue
             if late: self.filling.add(name)
             else: self.filling.discard(name)
             self.say((f"slow   {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
