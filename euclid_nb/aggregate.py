@@ -16,7 +16,8 @@ from .envs import normalized_score
 
 # %% auto #0
 __all__ = ['METRICS', 'returns_at', 'score_matrices', 'aggregate_scores', 'markdown_table', 'per_task_table', 'to_markdown',
-           'verdict', 'improvement', 'plot_aggregates', 'plot_improvement', 'plot_profiles']
+           'probability_of_improvement', 'verdict', 'improvement', 'plot_aggregates', 'plot_improvement',
+           'plot_profiles']
 
 # %% ../nbs/12b_aggregate.ipynb #69d121fb
 _RUN_KEYS = ["run", "label", "task", "seed", "profile", "pretrain_frames", "train_frames"]
@@ -131,6 +132,14 @@ def to_markdown(df: pd.DataFrame) -> str:
     lines += ["| " + " | ".join(map(str, [i, *row])) + " |" for i, row in zip(df.index, df.to_numpy())]
     return "\n".join(lines)
 
+# %% ../nbs/12b_aggregate.ipynb #580d8aa8
+def probability_of_improvement(scores_x: np.ndarray, # (runs of X x tasks) normalized scores
+                               scores_y: np.ndarray, # (runs of Y x tasks), the same tasks
+                              ) -> float:
+    "P(X > Y) + P(X = Y) / 2 per task over all pairs of runs, averaged over tasks: rliable's metric in one numpy comparison."
+    x, y = np.asarray(scores_x)[:, None, :], np.asarray(scores_y)[None, :, :]
+    return float(np.mean((x > y).mean((0, 1)) + 0.5 * (x == y).mean((0, 1))))
+
 # %% ../nbs/12b_aggregate.ipynb #07d208fe
 def verdict(low: float, # the interval's lower end
             high: float, # its upper end
@@ -154,7 +163,7 @@ def improvement(scores: dict, # method -> (runs x tasks) normalized scores, from
     missing = [b for b in baselines if b not in scores]
     if missing: raise ValueError(f"improvement: no scores for {missing}; methods: {', '.join(scores)}")
     pairs = {f"{method}|{b}": (scores[method], scores[b]) for b in baselines}
-    p, ci = _each(rly.get_interval_estimates, pairs, seed, metrics.probability_of_improvement, reps=reps)
+    p, ci = _each(rly.get_interval_estimates, pairs, seed, probability_of_improvement, reps=reps)  # rliable's bootstrap, the vectorized metric
     rows = []
     for b in baselines:
         k = f"{method}|{b}"; lo, hi = (float(x) for x in np.ravel(ci[k]))

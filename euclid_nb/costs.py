@@ -13,9 +13,10 @@ from .config import ConfigError, make_config
 from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
-__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'machine_name',
-           'this_machine', 'run_machine', 'rates', 'price', 'speed_factor', 'zero_shot_frames', 'run_frames',
-           'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
+__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
+           'machine_name', 'this_machine', 'run_machine', 'rates', 'price', 'speed_factor', 'zero_shot_frames',
+           'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint',
+           'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -64,11 +65,8 @@ def wall_rate(d: Path) -> float | None:
         frames = sum(zero_shot_frames(len(t["returns"]), [name], res["episodes"]) for name, t in res["tasks"].items())
         return frames / res["wall_s"] if res.get("wall_s") and frames else None
     if ev.exists() and ev.stat().st_size:
-        e = pd.read_csv(ev)
         seed = (json.loads((d / "config.json").read_text()).get("train") or {}).get("seed_frames", 0)
-        e = e[e.frame >= max(seed, 1)]
-        if "wall_s" in e and len(e) >= 2 and e.wall_s.iloc[-1] > e.wall_s.iloc[0]:
-            return float((e.frame.iloc[-1] - e.frame.iloc[0]) / (e.wall_s.iloc[-1] - e.wall_s.iloc[0]))
+        if (rate := eval_rate(d, after=max(seed, 1) - 1)) is not None: return rate
     done = json.loads((d / "done.json").read_text())
     if done.get("wall_s") and done.get("frames"): return done["frames"] / done["wall_s"]
     t = pd.read_csv(d / "train.csv") if (d / "train.csv").exists() else pd.DataFrame()  # older runs wrote no wall_s:
@@ -85,6 +83,16 @@ def episode_rate(d: Path, # a run folder, finished or not
     learning = t[(t.updates > 0) & (t.frame > after)]
     if last: learning = learning.tail(last)
     return (float(learning.fps.median()), int(t.frame.iloc[-1])) if len(learning) >= 3 else None
+
+def eval_rate(d: Path, # a run folder with an eval.csv (a fine-tuning or a run from scratch)
+              after: int = 0, # only the evaluations after this frame (a sitting's own: the frame it resumed from)
+             ) -> float | None:
+    "Wall-clock frames/s from its first to its last evaluation after `after` (the evaluations' own time included); None before 2, or unreadable."
+    try: e = pd.read_csv(Path(d) / "eval.csv", usecols=["frame", "wall_s"]).dropna()
+    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None
+    e = e[e.frame > after]
+    if len(e) < 2 or e.wall_s.iloc[-1] <= e.wall_s.iloc[0]: return None
+    return float((e.frame.iloc[-1] - e.frame.iloc[0]) / (e.wall_s.iloc[-1] - e.wall_s.iloc[0]))
 
 def machine_name(info: dict, # `rundir.machine_info`'s fields, or a row of a run's sittings.csv
                 ) -> str:
@@ -175,11 +183,19 @@ def run_frames(spec: dict, # a manifest run's values (`Run.spec`)
     heads = 1 if heads == "-" else heads
     return zero_shot_frames(heads, spec.get("tasks") or DOMAINS[spec["domain"]], spec.get("episodes", 5))
 
+def checkpoint_frame(out: Path) -> int | None:
+    "The frame a run's checkpoint.pt resumes from (its loop counters, read memory-mapped); None without one, or unreadable."
+    try:
+        import torch
+        return int(torch.load(Path(out) / "checkpoint.pt", map_location="cpu", weights_only=True, mmap=True)["loop"]["frame"])
+    except Exception: return None  # missing, damaged, foreign: the caller falls back
+
 def frames_reached(out: Path) -> int:
-    "How far an unfinished run got: the last frame in its train.csv when it has a checkpoint to resume from, else 0."
+    "How far an unfinished run got: its checkpoint's frame (a killed run's train.csv goes on past it), else train.csv's last frame; 0 without a checkpoint."
     t = Path(out) / "train.csv"
-    if not (Path(out) / "checkpoint.pt").exists() or not t.exists(): return 0
-    try: return int(pd.read_csv(t).frame.max())
+    if not (Path(out) / "checkpoint.pt").exists(): return 0
+    if (f := checkpoint_frame(out)) is not None: return f
+    try: return int(pd.read_csv(t).frame.max()) if t.exists() else 0
     except (ValueError, AttributeError, pd.errors.EmptyDataError): return 0
 
 def frames_left(run, # a `sweep.Run`

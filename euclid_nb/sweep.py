@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import METHODS, ConfigError, make_config
-from .costs import (episode_rate, frames_left, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config,
+from .costs import (episode_rate, eval_rate, frames_left, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config,
                              spec_kind, this_machine)
 import pandas as pd
 from .rundir import RunError, RunInterrupted, Terminated, finished
@@ -393,8 +393,11 @@ class _Pool:
         return False
 
     def own_rate(self, r: Run) -> tuple | None:
-        "A running run's (frames/s, frame): `costs.episode_rate` of its last 5 learning episodes of this sitting; None before 3, or unreadable (no verdict, no crash)."
-        return episode_rate(r.out, last=5, after=self.start_frame.get(r.name, 0))
+        "A running run's (frames/s, frame): `costs.episode_rate` of its last 5 learning episodes of this sitting, or the wall clock between this sitting's evaluations (`costs.eval_rate`) if slower; None before 3 episodes, or unreadable (no verdict, no crash)."
+        after = self.start_frame.get(r.name, 0)
+        if not (own := episode_rate(r.out, last=5, after=after)): return None
+        wall = eval_rate(r.out, after=after)  # evaluations take time the episodes' own rate does not show
+        return (min(own[0], wall), own[1]) if wall else own
 
     def overdue(self):
         "With a deadline, once a minute: a run whose own rate says it ends after the deadline becomes a head start (a run that fits can take its slot); a head start whose rate says it ends before stops being one."

@@ -221,7 +221,7 @@ class TrainLoop:
         self.ckpt = out / "checkpoint.pt"
         due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= self.budget} | {self.budget}) if self.reward_free else []
         self.snaps_due = [f for f in due if f > st.frame]  # those passed were written before the checkpoint
-        name = f"{cfg.method} {mode} {task} s{cfg.seed}"
+        name = f"{cfg.method} {mode} {self.domain if self.reward_free else task} s{cfg.seed}"  # pre-training has no task
         on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per episode
         self.say = (lambda msg: print(f"{name}: {msg}", file=sys.stderr, flush=True)) if progress and not on_terminal else (lambda msg: None)
         self.bar = tqdm(total=self.budget, initial=min(st.frame, self.budget), unit="frame", disable=not on_terminal,

@@ -1,4 +1,4 @@
-"Every relative link in the notebooks' markdown and in the READMEs names a file of the repository."
+"Every relative link in the notebooks' markdown and in the READMEs names a file of the repository; every show_doc renders."
 import json, re
 from pathlib import Path
 import pytest
@@ -28,3 +28,10 @@ def test_relative_links_name_files_that_exist():
 def test_relative_links_finds_links_outside_code_only():
     md = "see [a](30_x.ipynb#rq4), [b](https://x.org), [c](#top), <img src=\"../figures/f.png\">\n```\n[d](gone.md)\n```"
     assert list(relative_links(md)) == ["30_x.ipynb", "../figures/f.png"]
+
+def test_each_show_doc_has_a_cell_of_its_own():
+    "A cell shows only its last expression: a second `show_doc` in the same cell never renders in the docs."
+    crowded = [f"{nb.name} cell {i}: {names}" for nb in sorted((ROOT / "nbs").glob("*.ipynb"))
+               for i, c in enumerate(json.loads(nb.read_text())["cells"]) if c["cell_type"] == "code"
+               if len(names := [l for l in "".join(c["source"]).splitlines() if l.startswith("show_doc(")]) > 1]
+    assert not crowded, "one show_doc per cell (only the last one renders):\n" + "\n".join(crowded)
