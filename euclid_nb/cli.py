@@ -77,6 +77,8 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--fill-idle", action="store_true", help="with --deadline: a slot that no run can use before WHEN starts the next held run anyway, "
                    "a head start that a later sweep on the same folders resumes (stopped at WHEN, or when a run that fits needs the slot); "
                    "only one that reaches its first checkpoint before WHEN")
+    w.add_argument("--grace", default=None, metavar="DURATION", help="with --deadline: a run that its own rate says ends within DURATION after WHEN "
+                   "(10m, 90s) goes on to its end instead of stopping at WHEN; nothing starts after WHEN, and what runs at WHEN + DURATION stops")
     w.add_argument("--adopt", action="store_true", help="stamp the manifest's id into its existing runs made before manifests (config.json without one), where they match it; run nothing")
     d = sub.add_parser("demo", help="the README's main job: a small EUCLID vs TD-MPC comparison on walker (CPU, ~20 min)")
     d.add_argument("--out", default="runs/demo", help="where the demo's runs and figure go (default runs/demo)")
@@ -139,7 +141,7 @@ def _command(args):
         if args.adopt: adopt(args.manifest, root=args.root); return
         if args.retries < 0: raise ConfigError(f"--retries {args.retries}: must be >= 0")
         sweep(args.manifest, backend=args.backend, root=args.root, workers=args.workers, retries=args.retries, dry_run=args.dry_run,
-              address=args.address, only=args.only, stage=args.stage, deadline=args.deadline, fill_idle=args.fill_idle); return
+              address=args.address, only=args.only, stage=args.stage, deadline=args.deadline, fill_idle=args.fill_idle, grace=args.grace); return
     if args.command == "demo":
         from euclid_nb.demo import run_demo
         _check_overrides(args.overrides)

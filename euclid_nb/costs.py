@@ -144,8 +144,8 @@ def price(r: pd.DataFrame, # from `rates`
     def at(use, how, note=""):  # this machine's runs among `use` if it has any, else all of them at its speed
         if "here" in use and len(mine := use[use.here.astype(bool)]): return float(mine.wall_fps.median()), f"{how}, this machine ({runs(len(mine))}{note})"
         rate, how = float(use.wall_fps.median()), f"{how} ({runs(len(use))}{note})"
-        if not (f := speed_factor(r)): return rate, how
-        return rate * f[0], f"{how} x {f[0]:.2f}, this machine's speed ({runs(f[1])})"
+        if not (f := speed_factor(r, kind["method"])): return rate, how
+        return rate * f[0], f"{how} x {f[0]:.2f}, this machine's speed{f' for {f[2]}' if f[2] else ''} ({runs(f[1])})"
     if len(use := same(done, *base, *kind_keys)): return at(use, "same kind")
     if len(use := same(r[~r.index.isin(done.index)], *base, *kind_keys)):  # started, unfinished: their episodes' rate
         return at(use, "same kind, unfinished", ", episodes only")
@@ -157,15 +157,18 @@ def price(r: pd.DataFrame, # from `rates`
     return float("nan"), "no finished run"
 
 def speed_factor(r: pd.DataFrame, # from `rates` with `here`
-                ) -> tuple[float, int] | None:
-    "(this machine's speed against the others', the runs it rests on): the median, over finished runs made here, of each one's rate over its kind's median elsewhere; None without such a run."
+                 method: str | None = None, # the method to price: its own runs' factor, where this machine has `min_runs` of them
+                 min_runs: int = 3, # the runs of `method` the factor needs to be its own
+                ) -> tuple[float, int, str | None] | None:
+    "(this machine's speed against the others', the runs it rests on, `method` or None for all runs): the median, over finished runs made here, of each one's rate over its kind's median elsewhere; None without such a run."
     if "here" not in r or not len(r): return None
     done = r[r.finished.astype(bool)] if "finished" in r else r
     here = done.here.astype(bool)
     elsewhere = done[~here].groupby(KIND, sort=False).wall_fps.median()  # heads: 1, 4 or '-' (no order)
-    ratios = [row.wall_fps / elsewhere[k] for row in done[here].itertuples()
+    ratios = [(row.method, row.wall_fps / elsewhere[k]) for row in done[here].itertuples()
               if (k := tuple(getattr(row, c) for c in KIND)) in elsewhere.index]
-    return (float(np.median(ratios)), len(ratios)) if ratios else None
+    if len(own := [x for m, x in ratios if m == method]) >= min_runs: return float(np.median(own)), len(own), method
+    return (float(np.median([x for _, x in ratios])), len(ratios), None) if ratios else None
 
 def zero_shot_frames(heads: int, # policies it plans with (a DDPG agent: 1)
                      tasks, # the tasks it measures

@@ -22,7 +22,7 @@ except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
 # %% auto #0
 __all__ = ['COMMON_KEYS', 'RUN_KEYS', 'TOP_KEYS', 'Run', 'Manifest', 'load_manifest', 'select_runs', 'threads_per_run',
-           'done_summary', 'run_done', 'command', 'asks_bf16', 'parse_deadline', 'sweep', 'adopt']
+           'done_summary', 'run_done', 'command', 'asks_bf16', 'parse_duration', 'parse_deadline', 'sweep', 'adopt']
 
 # %% ../nbs/17_sweep.ipynb #f5db1f88
 COMMON_KEYS = {"command", "name", "dir", "profile", "seeds", "frames", "set", "stage"}  # stage: a label for reports, runs nothing
@@ -269,6 +269,8 @@ def _die_with_parent():
     try: import ctypes; ctypes.CDLL(None).prctl(1, signal.SIGTERM)
     except (OSError, AttributeError): pass
 
+def _duration(s: float) -> str: return f"{s / 60:.0f} min" if s >= 120 else f"{s:.0f} s"
+
 def _why(rc: int) -> str:
     if rc < 0:
         try: return f"killed by {signal.Signals(-rc).name}"
@@ -316,6 +318,8 @@ class _Pool:
         self.kind_fps, self.to_go, self.kinds = {}, {}, {}  # the slowest timed rate of each kind (it prices the kind's waiting runs); frames to go
         self.start_frame = {}  # where a run's train.csv ended when this sweep started it: its own pace is read past it
         self.waiting = None  # (head start, until when): a run that fits waits for that head start's next checkpoint
+        self.grace_s, self.graced = 0.0, None  # `--grace`: past the deadline, the runs that end within it go on (chosen at the deadline)
+        self.back_on_time = 1.2  # a head start is on time again at 20% to spare, not the 10% that made it one (no flip each minute)
         self.no_bf16 = None  # bf16 is emulated on this machine (`nets.bf16_emulated`): read when a run first asks for it
 
     spawn = staticmethod(_popen)  # an attempt's process (the Ray backend's pool: a Ray task, with Popen's poll/wait/kill)
@@ -400,22 +404,23 @@ class _Pool:
         return (min(own[0], wall), own[1]) if wall else own
 
     def overdue(self):
-        "With a deadline, once a minute: a run whose own rate says it ends after the deadline becomes a head start (a run that fits can take its slot); a head start whose rate says it ends before stops being one."
+        "With a deadline, once a minute: a run whose own rate says it ends after the deadline (and its grace) becomes a head start (a run that fits can take its slot); a head start whose rate says it ends before, with 20% to spare, stops being one."
         if self.deadline is None or (now := time.time()) >= self.deadline or now - self.checked < self.check_every_s: return
         self.checked = now  # (at the deadline every run would be "slow": they all stop now)
         for name, (p, log, t0, r) in self.procs.items():
             if r.spec["command"] == "zero-shot" or not (own := self.own_rate(r)) or own[0] <= 0: continue
             fps, frame = own
-            need, left = max(run_frames(r.spec) - frame, 0) / fps, self.deadline - time.time()
-            late, k = need * 1.1 + self.margin_s > left, self.kind(r)
+            need, left = max(run_frames(r.spec) - frame, 0) / fps, self.deadline + self.grace_s - time.time()
+            pad = self.back_on_time if name in self.filling else 1.1  # hysteresis: near the margin a verdict holds
+            late, k = need * pad + self.margin_s > left, self.kind(r)
             same = late == (name in self.filling)
             if not same or name in self.own_fps: self.own_fps[name] = fps; self.retime(k)  # a timed run: at its latest rate
             if same: continue
             if late: self.filling.add(name)
             else: self.filling.discard(name)
-            self.say((f"slow   {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
+            self.say((f"slow   {name}: at its own {fps:.1f} frames/s it needs about {_duration(need)}, {_duration(max(left, 0))} "
                       "left; it goes on as a head start and gives way to a run that fits") if late else
-                     (f"on time {name}: at its own {fps:.1f} frames/s it needs about {need / 60:.0f} min, {max(left, 0) / 60:.0f} min "
+                     (f"on time {name}: at its own {fps:.1f} frames/s it needs about {_duration(need)}, {_duration(max(left, 0))} "
                       "left; it is no longer a head start, and keeps its slot"))
 
     def retime(self, k: tuple):
@@ -464,7 +469,7 @@ class _Pool:
             if wait and self.need_s(r) * 1.1 + self.margin_s <= self.deadline - now - wait * 1.2:  # 20%: the checkpoint comes at an episode's end
                 self.waiting = (name, now + wait * 1.2)
                 self.say(f"wait   {r.name}: the head start {name} keeps its last {lost} frames at its next checkpoint, in about "
-                         + (f"{wait / 60:.0f} min" if wait >= 120 else f"{wait:.0f} s") + "; it gives way then")
+                         + f"{_duration(wait)}; it gives way then")
                 return False
         self.waiting = None; self.filling.discard(name)
         p, log, t0, hs = self.procs.pop(name)
@@ -474,12 +479,35 @@ class _Pool:
                   "it had no checkpoint yet and starts again from frame 0"))
         return True
 
-    def stop(self, sig):
-        "Send `sig` to every run and wait for it to end (SIGKILL after 60 s)."
-        for p, *_ in self.procs.values(): p.send_signal(sig)
-        for name, (p, log, t0, r) in list(self.procs.items()):
+    def stop(self, sig, names: list | None = None):
+        "Send `sig` to the runs `names` (default: every run) and wait for each to end (SIGKILL after 60 s)."
+        names = list(self.procs) if names is None else names
+        for name in names: self.procs[name][0].send_signal(sig)
+        for name in names:
+            p, log, t0, r = self.procs.pop(name)
             _end(p); log.close(); self.say(f"stopped {name} ({_why(p.returncode)}); the next sweep resumes it")
-        self.procs.clear()
+
+    def ends_in_grace(self, r: Run) -> bool:
+        "At the deadline: `r` is no head start, and its own rate says it ends within `grace_s` (+10% and `margin_s`)."
+        if not self.grace_s or r.name in self.filling or r.spec["command"] == "zero-shot": return False
+        if not (own := self.own_rate(r)) or own[0] <= 0: return False
+        return max(run_frames(r.spec) - own[1], 0) / own[0] * 1.1 + self.margin_s <= self.deadline + self.grace_s - time.time()
+
+    def at_deadline(self):
+        "Past the deadline: stop the runs still going (each resumes from its checkpoint), except those `ends_in_grace` chose at the deadline, until the grace is over."
+        if self.graced is None:  # the first pass past the deadline: which runs go on
+            self.graced = {n for n, (*_, r) in self.procs.items() if self.ends_in_grace(r)}
+            names, why = [n for n in self.procs if n not in self.graced], "stopped at the deadline"
+            self.say(f"deadline reached: stopping {len(names)} run(s); each resumes from its checkpoint" +
+                     (f"; {len(self.graced)} end(s) within the {_duration(self.grace_s)} grace and go(es) on: {', '.join(sorted(self.graced))}"
+                      if self.graced else ""))
+        elif time.time() >= self.deadline + self.grace_s:
+            names, why = list(self.procs), "stopped at the end of the grace"
+            self.say(f"grace over: stopping {len(names)} run(s); each resumes from its checkpoint")
+        else: return
+        for name in names:
+            self.status[name], self.why[name] = "left", "head start, stopped at the deadline" if name in self.filling else why
+        self.stop(signal.SIGTERM, names)
 
     def run(self, todo: list):
         queue = list(todo)
@@ -487,11 +515,7 @@ class _Pool:
             while queue or self.procs:
                 self.reap(queue)
                 self.overdue()
-                if self.deadline is not None and time.time() >= self.deadline and self.procs:
-                    self.say(f"deadline reached: stopping {len(self.procs)} run(s); each resumes from its checkpoint")
-                    for name in self.procs:
-                        self.status[name], self.why[name] = "left", "head start, stopped at the deadline" if name in self.filling else "stopped at the deadline"
-                    self.stop(signal.SIGTERM)
+                if self.deadline is not None and time.time() >= self.deadline and self.procs: self.at_deadline()
                 for r in list(queue):
                     full = len(self.procs) >= self.workers
                     if full and not self.filling: break
@@ -517,13 +541,19 @@ class _Pool:
                                  code=143 if term else 130) from None
 
 # %% ../nbs/17_sweep.ipynb #f60925fc
+def parse_duration(s: str, # a number and its unit: 90s, 10m, 1.5h (a leading + is allowed)
+                  ) -> float | None:
+    "Seconds in `s`, or None where it is no duration."
+    m = re.fullmatch(r"\+?(\d+(?:\.\d+)?)([smh])", str(s).strip())
+    return float(m[1]) * {"s": 1, "m": 60, "h": 3600}[m[2]] if m else None
+
 def parse_deadline(s: str, # HH:MM (the next time the clock shows it), an ISO date-time (2026-12-14T06:25) or +DURATION (+90m, +2h, +45s)
                    now: float | None = None, # seconds since the epoch (default: now)
                   ) -> float:
     "`--deadline` as seconds since the epoch; `ConfigError` for anything else, or for a time already past."
     now = time.time() if now is None else now
     s = str(s).strip()
-    if m := re.fullmatch(r"\+(\d+(?:\.\d+)?)([smh])", s): return now + float(m[1]) * {"s": 1, "m": 60, "h": 3600}[m[2]]
+    if s.startswith("+") and (d := parse_duration(s)) is not None: return now + d
     if (m := re.fullmatch(r"(\d{1,2}):(\d{2})", s)) and int(m[1]) < 24 and int(m[2]) < 60:
         t = time.localtime(now)
         at = time.mktime((t.tm_year, t.tm_mon, t.tm_mday, int(m[1]), int(m[2]), 0, 0, 0, -1))
@@ -544,12 +574,15 @@ def sweep(manifest, # path of a TOML manifest
           stage: str | None = None, # only the runs whose stage label starts with this
           deadline: str | None = None, # start only runs expected to end before it, stop the rest at it: HH:MM, ISO time, or +90m
           fill_idle: bool = False, # with `deadline`: a slot no run can use starts a held run anyway, as a head start for a later sweep
+          grace: str | None = None, # with `deadline`: a run that its own rate says ends within this after the deadline goes on (10m, 90s)
          ) -> dict:
     "Run a manifest's runs; a dict run name -> done | skipped | failed | blocked | left (for a later sweep: `deadline`)."
     if backend not in ("local", "ray"): raise ConfigError(f"--backend {backend!r}: local or ray")
     if address and backend != "ray": raise ConfigError(f"--address {address}: only with --backend ray")
     until = parse_deadline(deadline) if deadline is not None else None
     if fill_idle and until is None: raise ConfigError("--fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)")
+    if grace is not None and until is None: raise ConfigError("--grace: only with --deadline (it lets the runs about to end go on past it)")
+    if grace is not None and (grace_s := parse_duration(grace)) is None: raise ConfigError(f"--grace {grace}: give a duration such as 10m, 90s or 1h")
     m = select_runs(load_manifest(manifest, Path(root).absolute() if backend == "ray" else root), only, stage)  # a Ray task's cwd is not ours
     asked = workers
     workers = workers or threads_per_run(1)
@@ -560,8 +593,9 @@ def sweep(manifest, # path of a TOML manifest
         return {}
     if backend == "ray":
         from euclid_nb.sweep_ray import ray_pool
-        with ray_pool(m, asked, retries, address) as pool: pool.fill_idle = fill_idle; return _run_all(pool, root, until)
-    pool = _Pool(m, workers, retries, t); pool.fill_idle = fill_idle
+        with ray_pool(m, asked, retries, address) as pool:
+            pool.fill_idle, pool.grace_s = fill_idle, grace_s if grace is not None else 0.0; return _run_all(pool, root, until)
+    pool = _Pool(m, workers, retries, t); pool.fill_idle, pool.grace_s = fill_idle, grace_s if grace is not None else 0.0
     return _run_all(pool, root, until)
 
 def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
@@ -574,7 +608,8 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
         pool.say(f"deadline {time.strftime('%Y-%m-%d %H:%M', time.localtime(deadline))}: starting only runs that end before it, "
                  f"priced at the rates of {pool.rates.finished.sum()} finished runs under {root}"
                  + (f" ({pool.rates.here.sum()} made on this machine, {pool.here})" if pool.here else "")
-                 + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, which price only a kind with no finished run)" if not pool.rates.finished.all() else ""))
+                 + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, which price only a kind with no finished run)" if not pool.rates.finished.all() else "")
+                 + (f"; a run that its own rate says ends within {_duration(pool.grace_s)} after it goes on to its end" if pool.grace_s else ""))
     for r in m.runs:
         if _finished(r, m.id): pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
     pool.run([r for r in m.runs if r.name not in pool.status])

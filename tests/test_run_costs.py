@@ -6,6 +6,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 from euclid_nb.costs import plan
+sys.path.insert(0, str(ROOT / "tools")); from run_costs import by_stage  # the tool's stage sums
 from euclid_nb.testing import fake_finished_run as fake_run  # shared with nbs/17b_costs.ipynb
 
 MANIFEST = '''id = "costs"
@@ -52,6 +53,11 @@ def test_plan_prices_each_stage_and_kind(tmp_path):
     fake_run(tmp_path / "results" / "costs" / "pt_s0", {"method": "euclid", "mode": "pretrain", "model": {"num_heads": 1}}, 10000, 1000.0)
     q = plan(m, root, workers=2)
     assert q.done.tolist() == [1, 0, 0] and q.core_hours_left.iloc[0] == pytest.approx(round(10000 / 10 / 3600, 1))
+    st = by_stage(q, workers=2)  # the stages in the manifest's order, the kinds' hours summed
+    assert list(st.stage) == ["1: the pre-training and its fine-tuning", "2: from scratch"]
+    assert list(st.runs) == [4, 4] and list(st.done) == [1, 0]
+    assert st.machine_hours.tolist() == pytest.approx([round((q.core_hours.iloc[0] + q.core_hours.iloc[1]) / 2, 1), round(q.core_hours.iloc[2] / 2, 1)])
+    assert st.machine_hours_left.iloc[0] == pytest.approx(round((q.core_hours_left.iloc[0] + q.core_hours_left.iloc[1]) / 2, 1))
 
 def test_plan_says_when_no_run_of_a_kind_exists(tmp_path):
     m = tmp_path / "costs.toml"; m.write_text(MANIFEST)
@@ -74,6 +80,7 @@ def test_update_rewrites_only_the_plan_block(tmp_path):
     text = doc.read_text()
     assert text.startswith("# Costs\n\nbefore\n") and text.endswith("<!-- /plan -->\nafter\n") and "an old plan" not in text
     assert text.count("| stage | kind | runs |") == 1 and text.count("8 runs (0 finished)") == 1 and "Priced on " in text
+    assert text.count("| stage | runs | done | machine_hours | machine_hours_left |") == 1
     doc.write_text("no markers\n")
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     assert r.returncode != 0 and "needs one line '<!-- plan:" in r.stderr and "Traceback" not in r.stderr

@@ -124,4 +124,8 @@ def test_bad_deadline_is_one_line_and_exit_2(tmp_path):
         assert r.returncode == 2 and says in r.stderr and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
     r = sweep(SMOKE, "--root", tmp_path, "--fill-idle")  # head starts fill the slots a deadline leaves idle: none without one
     assert r.returncode == 2 and r.stderr.strip() == "euclid: error: --fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)", r.stderr
+    for args, says in ((["--grace", "10m"], "euclid: error: --grace: only with --deadline (it lets the runs about to end go on past it)"),
+                       (["--deadline", "+1h", "--grace", "10 min"], "euclid: error: --grace 10 min: give a duration such as 10m, 90s or 1h")):
+        r = sweep(SMOKE, "--root", tmp_path, *args)
+        assert r.returncode == 2 and r.stderr.strip() == says and "Traceback" not in r.stderr, r.stderr
     assert not (tmp_path / "smoke").exists()  # nothing ran

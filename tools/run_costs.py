@@ -18,12 +18,14 @@ wall-clock rate of the finished runs of its kind (one thread each, two side by s
 planner compile): frames over wall seconds once the run learns, evaluations, head selection and snapshots included
 (`euclid_nb.costs.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
 then same method and mode), and says so. Each is priced for this machine: at the rate of the runs of the kind made on
-it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`); the
+it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`: the
+method's own, where this machine has 3 runs of it to compare, else that of all runs); the
 `rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
 Zero-shot runs (every head on every task, planning only) are priced at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
 `core_hours_left` leaves out the finished runs.
-With --update FILE, the markdown plan, its totals and the time it was priced replace what stands in FILE between the
+A second table sums the plan per stage (runs, finished, machine-hours in all and left).
+With --update FILE, the markdown plan, its stage sums, its totals and the time it was priced replace what stands in FILE between the
 lines `<!-- plan: MANIFEST -->` and `<!-- /plan -->` (MANIFEST as given to --plan); FILE without them is an error.
 """
 import argparse, json, sys
@@ -61,6 +63,13 @@ def totals(p: pd.DataFrame, workers: int) -> str:
             f"{p.core_hours.sum() / workers:.1f} hours of this machine at {workers} runs at a time; "
             f"left: {p.core_hours_left.sum() / workers:.1f} hours")
 
+def by_stage(p: pd.DataFrame, workers: int) -> pd.DataFrame:
+    "The plan summed per stage, in the order the stages first appear: runs, finished, machine-hours in all and left."
+    g = p.groupby("stage", sort=False)
+    out = pd.DataFrame({"runs": g.runs.sum(), "done": g.done.sum(), "machine_hours": g.core_hours.sum() / workers,
+                        "machine_hours_left": g.core_hours_left.sum() / workers}).reset_index()
+    return out.round(1)
+
 def update(path: Path, manifest: str, block: str) -> None:
     "Replace what stands between `<!-- plan: manifest -->` and `<!-- /plan -->` in `path` with `block`."
     start, end = f"<!-- plan: {manifest} -->", "<!-- /plan -->"
@@ -82,11 +91,14 @@ def main(a, ap) -> None:
         p = plan(a.plan, a.root, a.workers)
         if a.update:
             when = datetime.now(timezone.utc).strftime("%Y-%m-%d at %H:%M UTC")
-            update(Path(a.update), a.plan, f"Priced on {when} by `python tools/run_costs.py --plan {a.plan} --update {a.update}`:\n\n"
-                                            f"{_markdown(p)}\n\n{totals(p, a.workers)}")
+            update(Path(a.update), a.plan, f"Priced on {when} by `python tools/run_costs.py --plan {a.plan} --update {a.update}`. "
+                                            f"By stage, at {a.workers} runs at a time:\n\n{_markdown(by_stage(p, a.workers))}\n\n"
+                                            f"By stage and kind:\n\n{_markdown(p)}\n\n{totals(p, a.workers)}")
             print(f"run_costs: the plan of {a.plan} written into {a.update} ({totals(p, a.workers)})")
         else:
             print(_markdown(p) if a.markdown else p.to_string(index=False))
+            st = by_stage(p, a.workers)
+            print("\n" + (_markdown(st) if a.markdown else st.to_string(index=False)))
             print(f"\n{totals(p, a.workers)}")
     else:
         print(costs(a.root, a.experiments.split(",") if a.experiments else None).to_string(index=False))

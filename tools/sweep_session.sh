@@ -2,10 +2,12 @@
 # A session's share of a long study: a sweep with a deadline, from a frozen copy of the code, and its runs committed.
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 [WORKERS [SWEEP OPTIONS...]]
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 2 --stage 1   # only stage 1's runs (--only GLOBS too)
+#   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 2 --grace 10m # a run ending by 18:30 finishes (nothing starts after 18:20)
 # - The code the runs import, and the manifest, are a git worktree of HEAD in /tmp/sweep_code (edits and exports made
 #   in this checkout during the session do not reach runs started later); results still go to this checkout's results/.
 # - The sweep (`euclid sweep --root results --deadline WHEN --fill-idle`) starts only runs expected to end before WHEN and
-#   stops the rest at WHEN; give WHEN about 10 minutes before the session stops, so the last commits land. A slot that
+#   stops the rest at WHEN; give WHEN about 10 minutes before the session stops, so the last commits land (with --grace D,
+#   WHEN + D: a run that its own rate says ends within D after WHEN goes on to its end). A slot that
 #   no run can use before WHEN runs a head start of a held run (--fill-idle), which a later session resumes if it has
 #   these files (a fresh clone drops it).
 # - tools/commit_runs.sh commits each finished run with its log as it finishes; when the sweep ends, the loop stops, a last
