@@ -14,9 +14,9 @@ from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
 __all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
-           'machine_name', 'this_machine', 'run_machine', 'rates', 'price', 'speed_factor', 'zero_shot_frames',
-           'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint',
-           'plan']
+           'machine_name', 'this_machine', 'run_machine', 'rates', 'price', 'speed_ratios', 'speed_factor',
+           'speed_factors', 'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left',
+           'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -144,7 +144,7 @@ def price(r: pd.DataFrame, # from `rates`
     def at(use, how, note=""):  # this machine's runs among `use` if it has any, else all of them at its speed
         if "here" in use and len(mine := use[use.here.astype(bool)]): return float(mine.wall_fps.median()), f"{how}, this machine ({runs(len(mine))}{note})"
         rate, how = float(use.wall_fps.median()), f"{how} ({runs(len(use))}{note})"
-        if not (f := speed_factor(r, kind["method"])): return rate, how
+        if not (f := speed_factor(r, kind["method"], kind["mode"])): return rate, how
         return rate * f[0], f"{how} x {f[0]:.2f}, this machine's speed{f' for {f[2]}' if f[2] else ''} ({runs(f[1])})"
     if len(use := same(done, *base, *kind_keys)): return at(use, "same kind")
     if len(use := same(r[~r.index.isin(done.index)], *base, *kind_keys)):  # started, unfinished: their episodes' rate
@@ -156,19 +156,40 @@ def price(r: pd.DataFrame, # from `rates`
         return rate, (f"fine-tuning's rate, an over-estimate: {how}" if not math.isnan(rate) else how)
     return float("nan"), "no finished run"
 
-def speed_factor(r: pd.DataFrame, # from `rates` with `here`
-                 method: str | None = None, # the method to price: its own runs' factor, where this machine has `min_runs` of them
-                 min_runs: int = 3, # the runs of `method` the factor needs to be its own
-                ) -> tuple[float, int, str | None] | None:
-    "(this machine's speed against the others', the runs it rests on, `method` or None for all runs): the median, over finished runs made here, of each one's rate over its kind's median elsewhere; None without such a run."
-    if "here" not in r or not len(r): return None
+def speed_ratios(r: pd.DataFrame, # from `rates` with `here`
+                ) -> pd.DataFrame:
+    "One row per finished run made here whose kind also finished elsewhere: its method, mode and `ratio`, its rate over that kind's median elsewhere."
+    cols = ["method", "mode", "ratio"]
+    if "here" not in r or not len(r): return pd.DataFrame(columns=cols)
     done = r[r.finished.astype(bool)] if "finished" in r else r
     here = done.here.astype(bool)
     elsewhere = done[~here].groupby(KIND, sort=False).wall_fps.median()  # heads: 1, 4 or '-' (no order)
-    ratios = [(row.method, row.wall_fps / elsewhere[k]) for row in done[here].itertuples()
-              if (k := tuple(getattr(row, c) for c in KIND)) in elsewhere.index]
-    if len(own := [x for m, x in ratios if m == method]) >= min_runs: return float(np.median(own)), len(own), method
-    return (float(np.median([x for _, x in ratios])), len(ratios), None) if ratios else None
+    return pd.DataFrame([(row.method, row.mode, row.wall_fps / elsewhere[k]) for row in done[here].itertuples()
+                         if (k := tuple(getattr(row, c) for c in KIND)) in elsewhere.index], columns=cols)
+
+def speed_factor(r: pd.DataFrame, # from `rates` with `here`
+                 method: str | None = None, # the method to price: its own runs' factor, where this machine has `min_runs` of them
+                 mode: str | None = None, # with `method`: its runs in this mode first (pretrain, finetune, scratch, zero_shot)
+                 min_runs: int = 3, # the runs a narrower factor needs to be used
+                ) -> tuple[float, int, str | None] | None:
+    "(this machine's speed against the others', the runs it rests on, whose: 'method mode', 'method' or None for all runs): the median `speed_ratios` of the narrowest group with `min_runs` runs; None without any."
+    x = speed_ratios(r)
+    if not len(x): return None
+    groups = [] if method is None else [(x[x.method == method], method)]
+    if method is not None and mode is not None: groups.insert(0, (x[(x.method == method) & (x["mode"] == mode)], f"{method} {mode}"))
+    for use, whose in groups:
+        if len(use) >= min_runs: return float(use.ratio.median()), len(use), whose
+    return float(x.ratio.median()), len(x), None
+
+def speed_factors(r: pd.DataFrame, # from `rates` with `here`
+                 ) -> pd.DataFrame:
+    "This machine's speed by method and mode, by method, and over all runs (`speed_ratios`' medians): the numbers `speed_factor` picks from."
+    x = speed_ratios(r)
+    if not len(x): return pd.DataFrame(columns=["method", "mode", "runs", "factor"])
+    row = lambda m, mode, g: {"method": m, "mode": mode, "runs": len(g), "factor": round(float(g.ratio.median()), 2)}
+    rows = [row(m, mode, g) for (m, mode), g in x.groupby(["method", "mode"], sort=True)]
+    rows += [row(m, "all", g) for m, g in x.groupby("method", sort=True)] + [row("all", "all", x)]
+    return pd.DataFrame(rows)
 
 def zero_shot_frames(heads: int, # policies it plans with (a DDPG agent: 1)
                      tasks, # the tasks it measures

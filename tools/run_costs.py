@@ -18,13 +18,14 @@ wall-clock rate of the finished runs of its kind (one thread each, two side by s
 planner compile): frames over wall seconds once the run learns, evaluations, head selection and snapshots included
 (`euclid_nb.costs.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
 then same method and mode), and says so. Each is priced for this machine: at the rate of the runs of the kind made on
-it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`: the
-method's own, where this machine has 3 runs of it to compare, else that of all runs); the
+it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`: that of
+the method's runs in the same mode, where this machine has 3 of them to compare, else the method's, else that of all runs); the
 `rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
 Zero-shot runs (every head on every task, planning only) are priced at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
 `core_hours_left` leaves out the finished runs.
-A second table sums the plan per stage (runs, finished, machine-hours in all and left).
+A second table sums the plan per stage (runs, finished, machine-hours in all and left), and a third gives this machine's
+speed factors by method and mode (`euclid_nb.costs.speed_factors`), from which the `rate_from` column's come.
 With --update FILE, the markdown plan, its stage sums, its totals and the time it was priced replace what stands in FILE between the
 lines `<!-- plan: MANIFEST -->` and `<!-- /plan -->` (MANIFEST as given to --plan); FILE without them is an error.
 """
@@ -33,7 +34,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 import pandas as pd
 from euclid_nb.config import ConfigError
-from euclid_nb.costs import plan, run_kind  # the pricing lives in the library (nbs/17b_costs.ipynb); `euclid sweep --deadline` uses it too
+from euclid_nb.costs import plan, rates, run_kind, speed_factors, this_machine  # the pricing lives in the library (nbs/17b_costs.ipynb); `euclid sweep --deadline` uses it too
 from euclid_nb.results import find_runs
 
 def costs(root="results", experiments=None) -> pd.DataFrame:
@@ -86,20 +87,30 @@ def positive_int(s: str) -> int:
     if n < 1: raise argparse.ArgumentTypeError(f"must be an int > 0, got {s!r}")
     return n
 
+def machine_speed(root) -> tuple[str, pd.DataFrame]:
+    "(this machine, `speed_factors` of the runs under `root`): the factors the plan's `rate_from` column applies."
+    here = this_machine()
+    return here, speed_factors(rates(root, started=True, here=here))
+
 def main(a, ap) -> None:
     if a.plan:
         p = plan(a.plan, a.root, a.workers)
+        here, speeds = machine_speed(a.root)
+        speed_line = (f"This machine ({here}) against the runs made elsewhere, by method and mode (each run's rate over its kind's "
+                      f"median elsewhere; a group needs 3 runs for the pricing to use it):")
         if a.update:
             when = datetime.now(timezone.utc).strftime("%Y-%m-%d at %H:%M UTC")
             update(Path(a.update), a.plan, f"Priced on {when} by `python tools/run_costs.py --plan {a.plan} --update {a.update}`. "
                                             f"By stage, at {a.workers} runs at a time:\n\n{_markdown(by_stage(p, a.workers))}\n\n"
-                                            f"By stage and kind:\n\n{_markdown(p)}\n\n{totals(p, a.workers)}")
+                                            f"By stage and kind:\n\n{_markdown(p)}\n\n{totals(p, a.workers)}\n\n"
+                                            f"{speed_line}\n\n{_markdown(speeds)}")
             print(f"run_costs: the plan of {a.plan} written into {a.update} ({totals(p, a.workers)})")
         else:
             print(_markdown(p) if a.markdown else p.to_string(index=False))
             st = by_stage(p, a.workers)
             print("\n" + (_markdown(st) if a.markdown else st.to_string(index=False)))
             print(f"\n{totals(p, a.workers)}")
+            print(f"\n{speed_line}\n" + (_markdown(speeds) if a.markdown else speeds.to_string(index=False)))
     else:
         print(costs(a.root, a.experiments.split(",") if a.experiments else None).to_string(index=False))
 
