@@ -403,14 +403,18 @@ class _Pool:
         wall = eval_rate(r.out, after=after)  # evaluations take time the episodes' own rate does not show
         return (min(own[0], wall), own[1]) if wall else own
 
+    def own_need(self, r: Run) -> tuple | None:
+        "A running run's (seconds it still needs at its own rate, that rate): `own_rate`'s frames/s over the frames to its end; None without a rate (and for zero-shot runs)."
+        if r.spec["command"] == "zero-shot" or not (own := self.own_rate(r)) or own[0] <= 0: return None
+        return max(run_frames(r.spec) - own[1], 0) / own[0], own[0]
+
     def overdue(self):
         "With a deadline, once a minute: a run whose own rate says it ends after the deadline (and its grace) becomes a head start (a run that fits can take its slot); a head start whose rate says it ends before, with 20% to spare, stops being one."
         if self.deadline is None or (now := time.time()) >= self.deadline or now - self.checked < self.check_every_s: return
         self.checked = now  # (at the deadline every run would be "slow": they all stop now)
         for name, (p, log, t0, r) in self.procs.items():
-            if r.spec["command"] == "zero-shot" or not (own := self.own_rate(r)) or own[0] <= 0: continue
-            fps, frame = own
-            need, left = max(run_frames(r.spec) - frame, 0) / fps, self.deadline + self.grace_s - time.time()
+            if not (own := self.own_need(r)): continue
+            (need, fps), left = own, self.deadline + self.grace_s - time.time()
             pad = self.back_on_time if name in self.filling else 1.1  # hysteresis: near the margin a verdict holds
             late, k = need * pad + self.margin_s > left, self.kind(r)
             same = late == (name in self.filling)
@@ -489,9 +493,8 @@ class _Pool:
 
     def ends_in_grace(self, r: Run) -> bool:
         "At the deadline: `r` is no head start, and its own rate says it ends within `grace_s` (+10% and `margin_s`)."
-        if not self.grace_s or r.name in self.filling or r.spec["command"] == "zero-shot": return False
-        if not (own := self.own_rate(r)) or own[0] <= 0: return False
-        return max(run_frames(r.spec) - own[1], 0) / own[0] * 1.1 + self.margin_s <= self.deadline + self.grace_s - time.time()
+        if not self.grace_s or r.name in self.filling or not (own := self.own_need(r)): return False
+        return own[0] * 1.1 + self.margin_s <= self.deadline + self.grace_s - time.time()
 
     def at_deadline(self):
         "Past the deadline: stop the runs still going (each resumes from its checkpoint), except those `ends_in_grace` chose at the deadline, until the grace is over."
@@ -582,7 +585,8 @@ def sweep(manifest, # path of a TOML manifest
     until = parse_deadline(deadline) if deadline is not None else None
     if fill_idle and until is None: raise ConfigError("--fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)")
     if grace is not None and until is None: raise ConfigError("--grace: only with --deadline (it lets the runs about to end go on past it)")
-    if grace is not None and (grace_s := parse_duration(grace)) is None: raise ConfigError(f"--grace {grace}: give a duration such as 10m, 90s or 1h")
+    grace_s = 0.0 if grace is None else parse_duration(grace)
+    if grace_s is None: raise ConfigError(f"--grace {grace}: give a duration such as 10m, 90s or 1h")
     m = select_runs(load_manifest(manifest, Path(root).absolute() if backend == "ray" else root), only, stage)  # a Ray task's cwd is not ours
     asked = workers
     workers = workers or threads_per_run(1)
@@ -594,8 +598,8 @@ def sweep(manifest, # path of a TOML manifest
     if backend == "ray":
         from euclid_nb.sweep_ray import ray_pool
         with ray_pool(m, asked, retries, address) as pool:
-            pool.fill_idle, pool.grace_s = fill_idle, grace_s if grace is not None else 0.0; return _run_all(pool, root, until)
-    pool = _Pool(m, workers, retries, t); pool.fill_idle, pool.grace_s = fill_idle, grace_s if grace is not None else 0.0
+            pool.fill_idle, pool.grace_s = fill_idle, grace_s; return _run_all(pool, root, until)
+    pool = _Pool(m, workers, retries, t); pool.fill_idle, pool.grace_s = fill_idle, grace_s
     return _run_all(pool, root, until)
 
 def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
