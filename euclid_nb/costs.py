@@ -14,9 +14,9 @@ from .envs import DOMAINS, domain_of, episode_frames
 
 # %% auto #0
 __all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
-           'machine_name', 'this_machine', 'run_machine', 'rates', 'price', 'speed_ratios', 'speed_factor',
-           'speed_factors', 'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left',
-           'seconds_left', 'seconds_to_checkpoint', 'plan']
+           'learning_start', 'machine_name', 'this_machine', 'run_machine', 'rates', 'price', 'speed_ratios',
+           'speed_factor', 'speed_factors', 'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached',
+           'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -93,6 +93,15 @@ def eval_rate(d: Path, # a run folder with an eval.csv (a fine-tuning or a run f
     e = e[e.frame > after]
     if len(e) < 2 or e.wall_s.iloc[-1] <= e.wall_s.iloc[0]: return None
     return float((e.frame.iloc[-1] - e.frame.iloc[0]) / (e.wall_s.iloc[-1] - e.wall_s.iloc[0]))
+
+def learning_start(d: Path, # a run folder, finished or not
+                   after: int = 0, # only the episodes that end after this frame (a sitting's own)
+                  ) -> int | None:
+    "The frame at which its first learning episode past `after` ends (train.csv's first row with `updates` > 0); None before one, or unreadable."
+    try: t = pd.read_csv(Path(d) / "train.csv", usecols=["frame", "updates"]).dropna()
+    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None
+    t = t[(t.updates > 0) & (t.frame > after)]
+    return int(t.frame.iloc[0]) if len(t) else None
 
 def machine_name(info: dict, # `rundir.machine_info`'s fields, or a row of a run's sittings.csv
                 ) -> str:

@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 from types import SimpleNamespace
 from .config import METHODS, ConfigError, make_config
-from .costs import (episode_rate, eval_rate, frames_left, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config,
+from .costs import (episode_rate, eval_rate, frames_left, learning_start, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config,
                              spec_kind, this_machine)
 import pandas as pd
 from .rundir import RunError, RunInterrupted, Terminated, finished
@@ -397,10 +397,11 @@ class _Pool:
         return False
 
     def own_rate(self, r: Run) -> tuple | None:
-        "A running run's (frames/s, frame): `costs.episode_rate` of its last 5 learning episodes of this sitting, or the wall clock between this sitting's evaluations (`costs.eval_rate`) if slower; None before 3 episodes, or unreadable (no verdict, no crash)."
+        "A running run's (frames/s, frame): `costs.episode_rate` of its last 5 learning episodes of this sitting, or the wall clock between this sitting's evaluations from its first learning episode's end (`costs.eval_rate`, `learning_start`) if slower; None before 3 episodes, or unreadable (no verdict, no crash)."
         after = self.start_frame.get(r.name, 0)
         if not (own := episode_rate(r.out, last=5, after=after)): return None
-        wall = eval_rate(r.out, after=after)  # evaluations take time the episodes' own rate does not show
+        start = learning_start(r.out, after) or after + 1  # the seed frames' burst of updates is past: its interval is no pace
+        wall = eval_rate(r.out, after=max(after, start - 1))  # evaluations take time the episodes' own rate does not show
         return (min(own[0], wall), own[1]) if wall else own
 
     def own_need(self, r: Run) -> tuple | None:
