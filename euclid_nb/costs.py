@@ -184,8 +184,8 @@ def speed_factor(r: pd.DataFrame, # from `rates` with `here`
     "(this machine's speed against the others', the runs it rests on, whose: 'method mode', 'method' or None for all runs): the median `speed_ratios` of the narrowest group with `min_runs` runs; None without any."
     x = speed_ratios(r)
     if not len(x): return None
-    groups = [] if method is None else [(x[x.method == method], method)]
-    if method is not None and mode is not None: groups.insert(0, (x[(x.method == method) & (x["mode"] == mode)], f"{method} {mode}"))
+    groups = ([] if method is None or mode is None else [(x[(x.method == method) & (x["mode"] == mode)], f"{method} {mode}")]) \
+           + ([] if method is None else [(x[x.method == method], method)])
     for use, whose in groups:
         if len(use) >= min_runs: return float(use.ratio.median()), len(use), whose
     return float(x.ratio.median()), len(x), None

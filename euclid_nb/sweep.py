@@ -400,8 +400,8 @@ class _Pool:
         "A running run's (frames/s, frame): `costs.episode_rate` of its last 5 learning episodes of this sitting, or the wall clock between this sitting's evaluations from its first learning episode's end (`costs.eval_rate`, `learning_start`) if slower; None before 3 episodes, or unreadable (no verdict, no crash)."
         after = self.start_frame.get(r.name, 0)
         if not (own := episode_rate(r.out, last=5, after=after)): return None
-        start = learning_start(r.out, after) or after + 1  # the seed frames' burst of updates is past: its interval is no pace
-        wall = eval_rate(r.out, after=max(after, start - 1))  # evaluations take time the episodes' own rate does not show
+        start = learning_start(r.out, after) or after + 1  # past the seed frames' burst of updates (its interval is no pace); > after
+        wall = eval_rate(r.out, after=start - 1)  # evaluations take time the episodes' own rate does not show
         return (min(own[0], wall), own[1]) if wall else own
 
     def own_need(self, r: Run) -> tuple | None:
