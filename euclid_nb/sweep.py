@@ -54,6 +54,7 @@ class Manifest:
     id: str
     path: Path
     runs: list
+    parents: frozenset = frozenset()  # after `select_runs`: the runs kept only because a selected run starts from them
 
 # %% ../nbs/17_sweep.ipynb #97a604c0
 def _values(spec, key, where, typ):
@@ -224,8 +225,8 @@ def select_runs(m: Manifest, # from `load_manifest`
         stages = sorted({str(r.spec["stage"]) for r in m.runs if r.spec.get("stage")})
         raise ConfigError(f"{m.path}: no run matches" + (f" --only {only}" if only else "") + (f" --stage {stage}" if stage is not None else "")
                           + f" ({len(m.runs)} runs, e.g. {', '.join(r.name for r in m.runs[:3])}" + (f"; stages: {'; '.join(stages)}" if stages else "") + ")")
-    keep |= {r.after for r in m.runs if r.name in keep and r.after}
-    return Manifest(m.id, m.path, [r for r in m.runs if r.name in keep])
+    parents = frozenset(r.after for r in m.runs if r.name in keep and r.after) - keep
+    return Manifest(m.id, m.path, [r for r in m.runs if r.name in keep | parents], parents)
 
 # %% ../nbs/17_sweep.ipynb #3cb1672e
 def threads_per_run(workers: int, # runs at a time
@@ -619,7 +620,8 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
         if _finished(r, m.id): pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
     pool.run([r for r in m.runs if r.name not in pool.status])
     n = Counter(pool.status.values())
-    pool.say(f"{len(m.runs)} runs: {n['done']} done, {n['skipped']} finished before, {n['failed']} failed, {n['blocked']} blocked"
+    pool.say(f"{len(m.runs)} runs" + (f" ({len(m.parents)} of them only as the pre-trainings the selected ones start from)" if m.parents else "")
+             + f": {n['done']} done, {n['skipped']} finished before, {n['failed']} failed, {n['blocked']} blocked"
              + (f", {n['left']} left for a later sweep" if n["left"] else ""))
     left = [r.name for r in m.runs if pool.status[r.name] == "left"]
     if left: pool.say(f"  left: {', '.join(left[:8])}{f' and {len(left) - 8} more' if len(left) > 8 else ''}; the same sweep, run again, starts or resumes them")

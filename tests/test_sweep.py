@@ -32,6 +32,8 @@ def test_smoke_manifest_runs_then_skips(tmp_path):
     assert all(f"skip   {n}" in again.stdout for n in RUNS) and "start" not in again.stdout
     assert "0 done, 3 finished before, 0 failed" in again.stdout
     assert before == {n: (exp / n / "train.csv").read_text() for n in RUNS}
+    part = sweep(SMOKE, "--root", tmp_path, "--only", "finetune_*")  # the fine-tuning, and its pre-training as its parent
+    assert part.returncode == 0 and "2 runs (1 of them only as the pre-trainings the selected ones start from): 0 done, 2 finished before" in part.stdout, part.stdout
     dry = sweep(SMOKE, "--root", tmp_path, "--dry-run")
     assert dry.returncode == 0 and dry.stdout.count("# finished: OMP_NUM_THREADS=1 euclid ") == 3, dry.stdout
 
