@@ -153,7 +153,7 @@ def price(r: pd.DataFrame, # from `rates`
     def at(use, how, note=""):  # this machine's runs among `use` if it has any, else all of them at its speed
         if "here" in use and len(mine := use[use.here.astype(bool)]): return float(mine.wall_fps.median()), f"{how}, this machine ({runs(len(mine))}{note})"
         rate, how = float(use.wall_fps.median()), f"{how} ({runs(len(use))}{note})"
-        if not (f := speed_factor(r, kind["method"], kind["mode"])): return rate, how
+        if not (f := speed_factor(r, kind["method"], kind["mode"], precision=kind["precision"])): return rate, how
         return rate * f[0], f"{how} x {f[0]:.2f}, this machine's speed{f' for {f[2]}' if f[2] else ''} ({runs(f[1])})"
     if len(use := same(done, *base, *kind_keys)): return at(use, "same kind")
     if len(use := same(r[~r.index.isin(done.index)], *base, *kind_keys)):  # started, unfinished: their episodes' rate
@@ -167,37 +167,41 @@ def price(r: pd.DataFrame, # from `rates`
 
 def speed_ratios(r: pd.DataFrame, # from `rates` with `here`
                 ) -> pd.DataFrame:
-    "One row per finished run made here whose kind also finished elsewhere: its method, mode and `ratio`, its rate over that kind's median elsewhere."
-    cols = ["method", "mode", "ratio"]
+    "One row per finished run made here whose kind also finished elsewhere: its method, mode, precision and `ratio`, its rate over that kind's median elsewhere."
+    cols = ["method", "mode", "precision", "ratio"]
     if "here" not in r or not len(r): return pd.DataFrame(columns=cols)
     done = r[r.finished.astype(bool)] if "finished" in r else r
     here = done.here.astype(bool)
     elsewhere = done[~here].groupby(KIND, sort=False).wall_fps.median()  # heads: 1, 4 or '-' (no order)
-    return pd.DataFrame([(row.method, row.mode, row.wall_fps / elsewhere[k]) for row in done[here].itertuples()
+    return pd.DataFrame([(row.method, row.mode, row.precision, row.wall_fps / elsewhere[k]) for row in done[here].itertuples()
                          if (k := tuple(getattr(row, c) for c in KIND)) in elsewhere.index], columns=cols)
 
 def speed_factor(r: pd.DataFrame, # from `rates` with `here`
                  method: str | None = None, # the method to price: its own runs' factor, where this machine has `min_runs` of them
                  mode: str | None = None, # with `method`: its runs in this mode first (pretrain, finetune, scratch, zero_shot)
                  min_runs: int = 3, # the runs a narrower factor needs to be used
+                 precision: str | None = None, # only the runs made in this precision (fp32, bf16): None, all of them
                 ) -> tuple[float, int, str | None] | None:
-    "(this machine's speed against the others', the runs it rests on, whose: 'method mode', 'method' or None for all runs): the median `speed_ratios` of the narrowest group with `min_runs` runs; None without any."
+    "(this machine's speed against the others', the runs it rests on, whose: '[precision] method mode', '[precision] method', 'precision runs' or None for all runs): the median `speed_ratios` of the narrowest group with `min_runs` runs; None without any."
     x = speed_ratios(r)
+    if precision is not None: x = x[x.precision == precision]  # bf16 speed is the bf16 units', fp32's the FMA units'
     if not len(x): return None
-    groups = ([] if method is None or mode is None else [(x[(x.method == method) & (x["mode"] == mode)], f"{method} {mode}")]) \
-           + ([] if method is None else [(x[x.method == method], method)])
+    p = "" if precision is None else f"{precision} "
+    groups = ([] if method is None or mode is None else [(x[(x.method == method) & (x["mode"] == mode)], f"{p}{method} {mode}")]) \
+           + ([] if method is None else [(x[x.method == method], f"{p}{method}")])
     for use, whose in groups:
         if len(use) >= min_runs: return float(use.ratio.median()), len(use), whose
-    return float(x.ratio.median()), len(x), None
+    return float(x.ratio.median()), len(x), (None if precision is None else f"{precision} runs")
 
 def speed_factors(r: pd.DataFrame, # from `rates` with `here`
                  ) -> pd.DataFrame:
-    "This machine's speed by method and mode, by method, and over all runs (`speed_ratios`' medians): the numbers `speed_factor` picks from."
+    "This machine's speed per precision: by method and mode, by method, and over all its runs (`speed_ratios`' medians): the numbers `speed_factor` picks from."
     x = speed_ratios(r)
-    if not len(x): return pd.DataFrame(columns=["method", "mode", "runs", "factor"])
-    row = lambda m, mode, g: {"method": m, "mode": mode, "runs": len(g), "factor": round(float(g.ratio.median()), 2)}
-    rows = [row(m, mode, g) for (m, mode), g in x.groupby(["method", "mode"], sort=True)]
-    rows += [row(m, "all", g) for m, g in x.groupby("method", sort=True)] + [row("all", "all", x)]
+    if not len(x): return pd.DataFrame(columns=["precision", "method", "mode", "runs", "factor"])
+    row = lambda p, m, mode, g: {"precision": p, "method": m, "mode": mode, "runs": len(g), "factor": round(float(g.ratio.median()), 2)}
+    rows = [row(p, m, mode, g) for (p, m, mode), g in x.groupby(["precision", "method", "mode"], sort=True)]
+    rows += [row(p, m, "all", g) for (p, m), g in x.groupby(["precision", "method"], sort=True)]
+    rows += [row(p, "all", "all", g) for p, g in x.groupby("precision", sort=True)]
     return pd.DataFrame(rows)
 
 def zero_shot_frames(heads: int, # policies it plans with (a DDPG agent: 1)

@@ -81,7 +81,7 @@ def test_update_rewrites_only_the_plan_block(tmp_path):
     assert text.startswith("# Costs\n\nbefore\n") and text.endswith("<!-- /plan -->\nafter\n") and "an old plan" not in text
     assert text.count("| stage | kind | runs |") == 1 and text.count("8 runs (0 finished)") == 1 and "Priced on " in text
     assert text.count("| stage | runs | done | machine_hours | machine_hours_left |") == 1
-    assert text.count("| method | mode | runs | factor |") == 1 and text.count("This machine (") == 1  # the speed factors' table
+    assert text.count("| precision | method | mode | runs | factor |") == 1 and text.count("This machine (") == 1  # the speed factors' table
     doc.write_text("no markers\n")
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
     assert r.returncode != 0 and "needs one line '<!-- plan:" in r.stderr and "Traceback" not in r.stderr

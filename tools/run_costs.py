@@ -19,13 +19,13 @@ planner compile): frames over wall seconds once the run learns, evaluations, hea
 (`euclid_nb.costs.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
 then same method and mode), and says so. Each is priced for this machine: at the rate of the runs of the kind made on
 it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`: that of
-the method's runs in the same mode, where this machine has 3 of them to compare, else the method's, else that of all runs); the
-`rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
+the method's runs in the same mode, where this machine has 3 of them to compare, else the method's, else that of all runs,
+always of the kind's precision: none if this machine has no run in it); the `rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
 Zero-shot runs (every head on every task, planning only) are priced at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
 `core_hours_left` leaves out the finished runs.
 A second table sums the plan per stage (runs, finished, machine-hours in all and left), and a third gives this machine's
-speed factors by method and mode (`euclid_nb.costs.speed_factors`), from which the `rate_from` column's come.
+speed factors per precision, by method and mode (`euclid_nb.costs.speed_factors`), from which the `rate_from` column's come.
 With --update FILE, the markdown plan, its stage sums, its totals and the time it was priced replace what stands in FILE between the
 lines `<!-- plan: MANIFEST -->` and `<!-- /plan -->` (MANIFEST as given to --plan); FILE without them is an error.
 """
@@ -96,8 +96,8 @@ def main(a, ap) -> None:
     if a.plan:
         p = plan(a.plan, a.root, a.workers)
         here, speeds = machine_speed(a.root)
-        speed_line = (f"This machine ({here}) against the runs made elsewhere, by method and mode (each run's rate over its kind's "
-                      f"median elsewhere; a group needs 3 runs for the pricing to use it):")
+        speed_line = (f"This machine ({here}) against the runs made elsewhere, per precision by method and mode (each run's rate over "
+                      f"its kind's median elsewhere; a group needs 3 runs for the pricing to use it):")
         if a.update:
             when = datetime.now(timezone.utc).strftime("%Y-%m-%d at %H:%M UTC")
             update(Path(a.update), a.plan, f"Priced on {when} by `python tools/run_costs.py --plan {a.plan} --update {a.update}`. "
