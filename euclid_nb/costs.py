@@ -182,7 +182,7 @@ def speed_factor(r: pd.DataFrame, # from `rates` with `here`
                  min_runs: int = 3, # the runs a narrower factor needs to be used
                  precision: str | None = None, # only the runs made in this precision (fp32, bf16): None, all of them
                 ) -> tuple[float, int, str | None] | None:
-    "(this machine's speed against the others', the runs it rests on, whose: '[precision] method mode', '[precision] method', 'precision runs' or None for all runs): the median `speed_ratios` of the narrowest group with `min_runs` runs; None without any."
+    "(this machine's speed against the others', the runs it rests on, whose: '[precision] method mode', '[precision] method', 'precision runs' or None for all runs): the median `speed_ratios` of the narrowest group with `min_runs` runs; None if no group has them."
     x = speed_ratios(r)
     if precision is not None: x = x[x.precision == precision]  # bf16 speed is the bf16 units', fp32's the FMA units'
     if not len(x): return None
@@ -191,6 +191,7 @@ def speed_factor(r: pd.DataFrame, # from `rates` with `here`
            + ([] if method is None else [(x[x.method == method], f"{p}{method}")])
     for use, whose in groups:
         if len(use) >= min_runs: return float(use.ratio.median()), len(use), whose
+    if len(x) < min_runs: return None  # too few runs made here to speak for every kind
     return float(x.ratio.median()), len(x), (None if precision is None else f"{precision} runs")
 
 def speed_factors(r: pd.DataFrame, # from `rates` with `here`

@@ -19,9 +19,11 @@ planner compile): frames over wall seconds once the run learns, evaluations, hea
 (`euclid_nb.costs.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
 then same method and mode), and says so. Each is priced for this machine: at the rate of the runs of the kind made on
 it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`: that of
-the method's runs in the same mode, where this machine has 3 of them to compare, else the method's, else that of all runs,
-always of the kind's precision: none if this machine has no run in it); the `rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
-Zero-shot runs (every head on every task, planning only) are priced at the fine-tuning rate, an over-estimate.
+the method's runs in the same mode, where this machine has 3 of them to compare, else the method's, else that of all runs
+if there are 3 of those, always of the kind's precision: none if this machine has fewer than 3 runs in it); the
+`rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
+Zero-shot runs (every head on every task, planning only) are priced at the zero-shot runs' rate, and while there is
+none at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
 `core_hours_left` leaves out the finished runs.
 A second table sums the plan per stage (runs, finished, machine-hours in all and left), and a third gives this machine's
