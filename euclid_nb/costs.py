@@ -188,11 +188,10 @@ def speed_factor(r: pd.DataFrame, # from `rates` with `here`
     if not len(x): return None
     p = "" if precision is None else f"{precision} "
     groups = ([] if method is None or mode is None else [(x[(x.method == method) & (x["mode"] == mode)], f"{p}{method} {mode}")]) \
-           + ([] if method is None else [(x[x.method == method], f"{p}{method}")])
-    for use, whose in groups:
+           + ([] if method is None else [(x[x.method == method], f"{p}{method}")]) + [(x, None if precision is None else f"{precision} runs")]
+    for use, whose in groups:  # the narrowest with `min_runs` runs: too few everywhere, no factor
         if len(use) >= min_runs: return float(use.ratio.median()), len(use), whose
-    if len(x) < min_runs: return None  # too few runs made here to speak for every kind
-    return float(x.ratio.median()), len(x), (None if precision is None else f"{precision} runs")
+    return None
 
 def speed_factors(r: pd.DataFrame, # from `rates` with `here`
                  ) -> pd.DataFrame:
