@@ -9,8 +9,7 @@ import json, math
 from pathlib import Path
 import numpy as np
 import pandas as pd
-from .config import ConfigError, make_config
-from .envs import DOMAINS, domain_of, episode_frames
+from .config import ConfigError, make_config  # euclid_nb.envs (dm_control) is imported where it is used
 
 # %% auto #0
 __all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
@@ -209,6 +208,7 @@ def zero_shot_frames(heads: int, # policies it plans with (a DDPG agent: 1)
                      episodes: int, # episodes per head and task
                     ) -> int:
     "The environment frames a zero-shot run makes: every head plays `episodes` episodes of every task."
+    from euclid_nb.envs import domain_of, episode_frames
     return heads * episodes * sum(episode_frames(domain_of(t)) for t in tasks)
 
 def run_frames(spec: dict, # a manifest run's values (`Run.spec`)
@@ -218,6 +218,7 @@ def run_frames(spec: dict, # a manifest run's values (`Run.spec`)
     if spec["command"] != "zero-shot": return int(spec.get("frames") or 0)
     heads = spec_kind(spec, parent)["heads"]  # the pre-training's model.num_heads; "-" for a DDPG agent, which has one policy
     heads = 1 if heads == "-" else heads
+    from euclid_nb.envs import DOMAINS
     return zero_shot_frames(heads, spec.get("tasks") or DOMAINS[spec["domain"]], spec.get("episodes", 5))
 
 def checkpoint_frame(out: Path) -> int | None:
@@ -257,6 +258,7 @@ def seconds_to_checkpoint(run, # a `sweep.Run`
     "Wall-clock seconds until `run`, started now, first keeps its progress: its next checkpoint (a zero-shot run: its first task); nan when unpriced."
     spec, pspec = run.spec, parent.spec if parent else None
     if spec["command"] == "zero-shot":  # it writes zero_shot.json after each task
+        from euclid_nb.envs import DOMAINS
         frames = run_frames({**spec, "tasks": (spec.get("tasks") or DOMAINS[spec["domain"]])[:1]}, pspec)
     else:
         every = spec_config(spec).train.checkpoint_every_frames

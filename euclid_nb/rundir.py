@@ -7,8 +7,7 @@ with the same command, or starts again cleanly when nothing durable was written 
 from __future__ import annotations
 import csv, fcntl, io, json, os, pickle, signal
 from pathlib import Path
-import torch
-from .config import Config, ConfigError
+from .config import Config, ConfigError  # torch is imported where it is used: the sweep driver, which reads run folders, starts without it
 
 # %% auto #0
 __all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'SITTINGS_FILE', 'RunError',
@@ -180,12 +179,14 @@ def unpickling_refusal(e: Exception) -> str:
 
 def save_checkpoint(path, obj: dict):
     "Atomic `torch.save` (a kill mid-write never leaves a broken checkpoint)."
+    import torch
     path, tmp = Path(path), tmp_path(path)
     with open(tmp, "wb") as f: torch.save(obj, f); f.flush(); os.fsync(f.fileno())
     os.replace(tmp, path)
 
 def load_checkpoint(path) -> dict:
     "Load a checkpoint written by `save_checkpoint`; `RunError` saying what to do if it is damaged or foreign."
+    import torch
     redo = "delete it and rerun the same command to start this run again from frame 0"
     try: c = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as e: raise RunError(f"{path}: refused, it holds objects other than tensors and plain values ({unpickling_refusal(e)}); {redo}") from None
@@ -218,6 +219,7 @@ def _cpu() -> tuple[str, str]:
 
 def machine_info() -> dict:
     "What a run's speed and last bits depend on: CPU model and bf16 units, torch's kernel level, threads, GPU, torch."
+    import torch
     cpu, bf16 = _cpu()
     return {"cpu": cpu, "bf16_units": bf16, "cpu_capability": torch.backends.cpu.get_cpu_capability(),
             "threads": torch.get_num_threads(), "gpu": torch.cuda.get_device_name(0) if torch.cuda.is_available() else "",

@@ -210,13 +210,12 @@ def test_bad_numbers_of_other_commands(capsys, argv, phrase):
     assert code == 2 and phrase in err, err
 
 def test_full_disk_names_the_file_and_the_intact_checkpoint(capsys, tmp_path, monkeypatch):
-    import euclid_nb.rundir as rundir
     real, calls = torch.save, {"n": 0}
     def save(obj, f, *a, **k):
         calls["n"] += 1
         if calls["n"] == 2: raise OSError(28, "No space left on device", getattr(f, "name", str(f)))
         return real(obj, f, *a, **k)
-    monkeypatch.setattr(rundir.torch, "save", save)
+    monkeypatch.setattr(torch, "save", save)  # the one save_checkpoint calls
     out = tmp_path / "run"
     code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
     assert code == 1 and "No space left on device" in err and "checkpoint.pt.tmp" in err, err

@@ -10,6 +10,16 @@ def euclid(*args):
     cmd = [sys.executable, "-c", "from euclid_nb.cli import main; main()", *args]  # = the `euclid` script
     return subprocess.run(cmd, capture_output=True, text=True, env=ENV)
 
+def euclid_here(*args):
+    "`euclid` in this process (a process's start costs more than a refusal): exit status and stderr; a traceback fails the test."
+    import contextlib, io
+    from euclid_nb.cli import main
+    err = io.StringIO()
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+        try: main(list(args)); code = 0
+        except SystemExit as e: code = e.code
+    return code, err.getvalue()
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     "A smoke-profile TD-MPC run from scratch, a EUCLID pre-training run and its fine-tuning run."
@@ -55,12 +65,11 @@ def _refusal(tmp_path, runs, case):
     ("pretrain", "is a pre-training run"), ("nockpt", "has no checkpoint.pt (no checkpoint written yet)"),
     ("zero_shot", "a zero-shot evaluation"), ("damaged", "checkpoint.pt: refused")])
 def test_refusals_are_one_line_and_exit_2(runs, tmp_path, case, msg):
-    r = euclid("render", str(_refusal(tmp_path, runs, case)))
-    assert r.returncode == 2 and msg in r.stderr and r.stderr.startswith("euclid: error: "), r.stderr
-    assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
-    if case == "pretrain": assert "no return to show" in r.stderr and "euclid finetune --snapshot" in r.stderr
+    code, err = euclid_here("render", str(_refusal(tmp_path, runs, case)))
+    assert code == 2 and msg in err and err.startswith("euclid: error: ") and len(err.strip().splitlines()) == 1, err
+    if case == "pretrain": assert "no return to show" in err and "euclid finetune --snapshot" in err
 
 @pytest.mark.parametrize("args,msg", [(["--out", "x.mp4"], "name it *.gif"), (["--episode-frames", "0"], "must be an int > 0")])
 def test_bad_options_exit_2(runs, args, msg):
-    r = euclid("render", str(runs / "scratch"), *args)
-    assert r.returncode == 2 and msg in r.stderr, r.stderr
+    code, err = euclid_here("render", str(runs / "scratch"), *args)
+    assert code == 2 and msg in err, err

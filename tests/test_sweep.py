@@ -27,15 +27,16 @@ def test_smoke_manifest_runs_then_skips(tmp_path):
     ft = json.loads((exp / RUNS[2] / "config.json").read_text())
     assert ft["mode"] == "finetune" and ft["snapshot"] == "../pretrain_walker_disagreement_s0/snapshot_400.pt"
     before = {n: (exp / n / "train.csv").read_text() for n in RUNS}
-    again = sweep(SMOKE, "--root", tmp_path, "--workers", "1")  # other workers: finished runs are skipped all the same
-    assert again.returncode == 0, again.stdout + again.stderr
-    assert all(f"skip   {n}" in again.stdout for n in RUNS) and "start" not in again.stdout
-    assert "0 done, 3 finished before, 0 failed" in again.stdout
+    # the sweeps that start nothing run in this process (a process's start costs more than they do)
+    code, again, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--workers", "1"])  # other workers: finished runs are skipped all the same
+    assert code == 0, again + err
+    assert all(f"skip   {n}" in again for n in RUNS) and "start" not in again
+    assert "0 done, 3 finished before, 0 failed" in again
     assert before == {n: (exp / n / "train.csv").read_text() for n in RUNS}
-    part = sweep(SMOKE, "--root", tmp_path, "--only", "finetune_*")  # the fine-tuning, and its pre-training as its parent
-    assert part.returncode == 0 and "2 runs (1 of them only as the pre-trainings the selected ones start from): 0 done, 2 finished before" in part.stdout, part.stdout
-    dry = sweep(SMOKE, "--root", tmp_path, "--dry-run")
-    assert dry.returncode == 0 and dry.stdout.count("# finished: OMP_NUM_THREADS=1 euclid ") == 3, dry.stdout
+    code, part, _ = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--only", "finetune_*"])  # the fine-tuning, and its pre-training as its parent
+    assert code == 0 and "2 runs (1 of them only as the pre-trainings the selected ones start from): 0 done, 2 finished before" in part, part
+    code, dry, _ = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--dry-run"])
+    assert code == 0 and dry.count("# finished: OMP_NUM_THREADS=1 euclid ") == 3, dry
 
 
 def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
@@ -80,19 +81,19 @@ BAD = [('id = "x"\nprofile = "smoke"\n[[runs]]\ncommand = "pretrain"\ndomain = "
        ('id = "x"\n[[runs]\n', "not valid TOML")]
 
 def _main(argv):
-    "`euclid` in this process: exit status and stderr."
+    "`euclid` in this process: exit status, stdout and stderr."
     import contextlib, io
     from euclid_nb.cli import main
-    buf = io.StringIO()
-    with contextlib.redirect_stderr(buf):
-        try: main(argv)
-        except SystemExit as e: return e.code, buf.getvalue()
-    return 0, buf.getvalue()
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try: main(argv); code = 0
+        except SystemExit as e: code = e.code
+    return code, out.getvalue(), err.getvalue()
 
 @pytest.mark.parametrize("text,msg", BAD)
 def test_bad_manifest_is_one_line_and_exit_2(tmp_path, text, msg):
     m = tmp_path / "bad.toml"; m.write_text(text)
-    code, err = _main(["sweep", str(m), "--root", str(tmp_path)])
+    code, _, err = _main(["sweep", str(m), "--root", str(tmp_path)])
     assert code == 2 and msg in err and err.count("\n") == 1 and err.startswith("euclid: error: "), err
     assert not (tmp_path / "x").exists()
 
@@ -104,12 +105,12 @@ def test_bad_manifest_from_the_shell_has_no_traceback(tmp_path):
 
 
 def test_only_and_stage_select_part_of_a_manifest(tmp_path):
-    r = sweep(SMOKE, "--root", tmp_path, "--dry-run", "--only", "finetune_*")
-    assert r.returncode == 0, r.stderr
-    lines = r.stdout.splitlines()
+    code, out, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--dry-run", "--only", "finetune_*"])
+    assert code == 0, err
+    lines = out.splitlines()
     assert len(lines) == 2 and " pretrain " in lines[0] and " finetune " in lines[1]  # with the pre-training it starts from
-    bad = sweep(SMOKE, "--root", tmp_path, "--dry-run", "--stage", "9")
-    assert bad.returncode == 2 and "no run matches --stage 9" in bad.stderr and "Traceback" not in bad.stderr
+    code, _, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--dry-run", "--stage", "9"])
+    assert code == 2 and "no run matches --stage 9" in err and err.count("\n") == 1, err
 
 
 def test_dry_run_into_a_closed_pipe_stops_quietly(tmp_path):
@@ -121,13 +122,14 @@ def test_dry_run_into_a_closed_pipe_stops_quietly(tmp_path):
 
 
 def test_bad_deadline_is_one_line_and_exit_2(tmp_path):
+    "In this process: a traceback would fail the test as an exception (the shell's side is the bad-manifest test's)."
     for bad, says in (("6pm", "give HH:MM"), ("2020-01-01T00:00", "already past")):
-        r = sweep(SMOKE, "--root", tmp_path, "--deadline", bad)
-        assert r.returncode == 2 and says in r.stderr and r.stderr.count("\n") == 1 and "Traceback" not in r.stderr, r.stderr
-    r = sweep(SMOKE, "--root", tmp_path, "--fill-idle")  # head starts fill the slots a deadline leaves idle: none without one
-    assert r.returncode == 2 and r.stderr.strip() == "euclid: error: --fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)", r.stderr
+        code, _, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--deadline", bad])
+        assert code == 2 and says in err and err.count("\n") == 1, err
+    code, _, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--fill-idle"])  # head starts fill the slots a deadline leaves idle: none without one
+    assert code == 2 and err.strip() == "euclid: error: --fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)", err
     for args, says in ((["--grace", "10m"], "euclid: error: --grace: only with --deadline (it lets the runs about to end go on past it)"),
                        (["--deadline", "+1h", "--grace", "10 min"], "euclid: error: --grace 10 min: give a duration such as 10m, 90s or 1h")):
-        r = sweep(SMOKE, "--root", tmp_path, *args)
-        assert r.returncode == 2 and r.stderr.strip() == says and "Traceback" not in r.stderr, r.stderr
+        code, _, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), *args])
+        assert code == 2 and err.strip() == says, err
     assert not (tmp_path / "smoke").exists()  # nothing ran
