@@ -3,6 +3,7 @@ import json, os, subprocess, sys
 from pathlib import Path
 import pytest
 from PIL import Image
+from inprocess import euclid_main
 
 ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
 
@@ -11,14 +12,9 @@ def euclid(*args):
     return subprocess.run(cmd, capture_output=True, text=True, env=ENV)
 
 def euclid_here(*args):
-    "`euclid` in this process (a process's start costs more than a refusal): exit status and stderr; a traceback fails the test."
-    import contextlib, io
-    from euclid_nb.cli import main
-    err = io.StringIO()
-    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
-        try: main(list(args)); code = 0
-        except SystemExit as e: code = e.code
-    return code, err.getvalue()
+    "`euclid` in this process (tests/inprocess.py): exit status and stderr."
+    code, _, err = euclid_main(args)
+    return code, err
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):

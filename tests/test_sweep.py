@@ -3,6 +3,7 @@ import json, os, signal, subprocess, sys, time
 from pathlib import Path
 import pytest
 from euclid_nb.testing import wait_for_checkpoint, process_alive  # shared with notebook 08c_testing
+from inprocess import euclid_main
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
@@ -80,15 +81,7 @@ BAD = [('id = "x"\nprofile = "smoke"\n[[runs]]\ncommand = "pretrain"\ndomain = "
        ('id = "x"\n[[runs]]\ncommand = "train"\ntask = "walker_sit"\n', "unknown task 'walker_sit'"),
        ('id = "x"\n[[runs]\n', "not valid TOML")]
 
-def _main(argv):
-    "`euclid` in this process: exit status, stdout and stderr."
-    import contextlib, io
-    from euclid_nb.cli import main
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try: main(argv); code = 0
-        except SystemExit as e: code = e.code
-    return code, out.getvalue(), err.getvalue()
+_main = euclid_main  # `euclid` in this process (tests/inprocess.py)
 
 @pytest.mark.parametrize("text,msg", BAD)
 def test_bad_manifest_is_one_line_and_exit_2(tmp_path, text, msg):

@@ -12,14 +12,7 @@ try: import ray
 except ImportError: ray = None
 needs_ray = pytest.mark.skipif(ray is None, reason="Ray is not installed (pip install -e '.[ray]'; CI installs it)")
 
-def _main(argv):
-    "`euclid` in this process: exit status, stdout and stderr."
-    from euclid_nb.cli import main
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try: main(argv); code = 0
-        except SystemExit as e: code = e.code
-    return code, out.getvalue(), err.getvalue()
+from inprocess import euclid_main as _main  # `euclid` in this process
 
 @pytest.fixture
 def ray2():
