@@ -10,15 +10,15 @@ POINT is `kind:target:n`, the n-th (1-based) occurrence of:
   csv_rewrite:NAME:n    a CSV log NAME is rewritten with a wider header: the temporary file is written, not renamed
   episode::n            right after the n-th train.csv row was appended
   pause_episode::n      after the n-th train.csv row: sleep (holding the run folder) until killed from outside
-Used by tests/test_faults.py; not part of the library.
+Used by tests/test_faults.py (in a forked process: `install(POINT)`, then `euclid`; tests/forked.py); not part of the library.
 """
 import io, os, signal, sys, time
 from pathlib import Path
 
 def die(): os.kill(os.getpid(), signal.SIGKILL)
 
-def main():
-    point, rest = sys.argv[1], sys.argv[sys.argv.index("--") + 1:]
+def install(point: str):
+    "Patch this process so that it dies at POINT (see above)."
     kind, target, n = point.split(":"); n = int(n)
     count = {"n": 0}
     def hit() -> bool:
@@ -68,6 +68,10 @@ def main():
                 print("paused", flush=True); time.sleep(600)
         rundir.CSVLog.append = append
     else: sys.exit(f"unknown fault kind {kind!r}")
+
+def main():
+    point, rest = sys.argv[1], sys.argv[sys.argv.index("--") + 1:]
+    install(point)
     from euclid_nb.cli import main as euclid
     euclid(rest)
 

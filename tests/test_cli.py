@@ -1,15 +1,14 @@
 "The `euclid` command end to end at the smoke profile: outputs, resume, and clear errors."
-import csv, json, os, subprocess, sys
+import csv, json, os
 from pathlib import Path
 import pytest
+from forked import run_euclid
 
 ENV = {**os.environ, "OMP_NUM_THREADS": "1"}
 
-def euclid_argv(*args): return [sys.executable, "-c", "from euclid_nb.cli import main; main()", *args]  # = the `euclid` script
-
-def euclid(*args, check=True):
-    cmd = euclid_argv(*args, "--no-progress")
-    r = subprocess.run(cmd, capture_output=True, text=True, env=ENV)
+def euclid(*args, check=True, quiet=True):
+    "`euclid ARGS` in a process of its own, forked from one with the imports done (tests/forked.py)."
+    r = run_euclid([*args, *(["--no-progress"] if quiet else [])], env=ENV)
     if check: assert r.returncode == 0, r.stdout + r.stderr
     return r
 
@@ -48,8 +47,8 @@ def test_pretrain_then_finetune(tmp_path, agent, explore):
         res = json.loads((zs / "zero_shot.json").read_text())
         assert list(res["tasks"]) == ["walker_walk", "walker_run"] and res["pretrain_frames"] == 400
         assert all(len(t["returns"]) == 2 for t in res["tasks"].values()) and "best head" in r.stdout  # --no-progress: a summary
-        r = subprocess.run(euclid_argv("zero-shot", "--snapshot", str(snap), "--tasks", "walker_walk", "--episodes", "1",
-                                       "--profile", "smoke", "--out", str(tmp_path / "zs_log")), capture_output=True, text=True, env=ENV)
+        r = euclid("zero-shot", "--snapshot", str(snap), "--tasks", "walker_walk", "--episodes", "1",
+                   "--profile", "smoke", "--out", str(tmp_path / "zs_log"), quiet=False)  # stderr is a file, not a terminal
         assert r.returncode == 0 and (r.stdout + r.stderr).count("returns per head") == 1, r  # a log: one line per task, no second summary
 
 def test_ddpg_from_scratch_uses_action_repeat_1(tmp_path):

@@ -3,6 +3,7 @@ run folder; every bad input is a clear message and a non-zero exit, never a trac
 import csv, io, json, os, shutil, signal, subprocess, sys, time
 from pathlib import Path
 import pytest, torch
+from forked import run_euclid
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
@@ -12,9 +13,12 @@ SCRATCH = ["train", "--agent", "tdmpc", "--task", "walker_stand", "--profile", "
 PRETRAIN = ["pretrain", "--agent", "euclid", "--domain", "walker", "--profile", "smoke", "--seed", "1"]
 VOLATILE = {"wall_s", "fps"}  # wall-clock columns
 
-def euclid(args, out, check=True, fault=None):
-    pre = [sys.executable, str(ROOT / "tests" / "fault_run.py"), fault, "--"] if fault else EUCLID
-    r = subprocess.run([*pre, *args, "--out", str(out), "--no-progress"], capture_output=True, text=True, env=ENV, cwd=ROOT)
+def euclid(args, out, check=True, fault=None, fresh=False):
+    """A run in a process of its own, forked from one with the imports done (tests/forked.py), killed at `fault` if given;
+    `fresh`: a new Python process, as the `euclid` command starts."""
+    args = [*args, "--out", str(out), "--no-progress"]
+    r = subprocess.run([*EUCLID, *args], capture_output=True, text=True, env=ENV, cwd=ROOT) if fresh else \
+        run_euclid(args, fault=fault, cwd=ROOT, env=ENV)
     if check: assert r.returncode == 0, r.stdout + r.stderr
     return r
 
@@ -37,10 +41,11 @@ def same_run(a: Path, b: Path):
 
 @pytest.fixture(scope="module")
 def baseline(tmp_path_factory):
-    "Uninterrupted runs: TD-MPC from scratch, EUCLID pre-training, and fine-tuning from its snapshot."
+    """Uninterrupted runs, each a fresh `euclid` process (so the forked reruns are compared with what users run): TD-MPC
+    from scratch, EUCLID pre-training, and fine-tuning from its snapshot."""
     d = tmp_path_factory.mktemp("baseline")
-    euclid(SCRATCH, d / "scratch"); euclid(PRETRAIN, d / "pretrain")
-    euclid(finetune_args(d / "pretrain"), d / "finetune")
+    euclid(SCRATCH, d / "scratch", fresh=True); euclid(PRETRAIN, d / "pretrain", fresh=True)
+    euclid(finetune_args(d / "pretrain"), d / "finetune", fresh=True)
     return d
 
 def finetune_args(pretrain_dir):
