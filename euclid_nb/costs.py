@@ -13,9 +13,9 @@ from .config import ConfigError, make_config  # euclid_nb.envs (dm_control) is i
 
 # %% auto #0
 __all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
-           'learning_start', 'machine_name', 'this_machine', 'run_machine', 'rates', 'price', 'speed_ratios',
-           'speed_factor', 'speed_factors', 'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached',
-           'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
+           'learning_start', 'machine_name', 'this_machine', 'run_machine', 'sitting_rates', 'speed_now', 'rates',
+           'price', 'speed_ratios', 'speed_factor', 'speed_factors', 'zero_shot_frames', 'run_frames',
+           'checkpoint_frame', 'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -120,14 +120,41 @@ def run_machine(d: Path) -> str | None:
     names = {machine_name(row) for row in s.to_dict("records")}
     return names.pop() if len(names) == 1 else "mixed" if names else None
 
+def sitting_rates(d: Path) -> pd.DataFrame:
+    "A run's sittings (sittings.csv) with their own pace: started (UTC), machine, learning episodes, fps (their median frames/s)."
+    cols = ["started", "machine", "episodes", "fps"]
+    try:
+        s = pd.read_csv(Path(d) / "sittings.csv", dtype=str, keep_default_na=False)
+        t = pd.read_csv(Path(d) / "train.csv", usecols=["frame", "fps", "updates"]).dropna()
+    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return pd.DataFrame(columns=cols)
+    t, ends = t[t.updates > 0], [int(f) for f in s.from_frame[1:]] + [math.inf]  # a resumed run's train.csv starts again at its checkpoint
+    rows = [{"started": pd.Timestamp(row["started_utc"]), "machine": machine_name(row), "episodes": len(mine := t[(t.frame > int(row["from_frame"])) & (t.frame <= end)]),
+             "fps": float(mine.fps.median()) if len(mine) else math.nan} for row, end in zip(s.to_dict("records"), ends)]
+    return pd.DataFrame(rows, columns=cols)
+
+def speed_now(sittings: pd.DataFrame, # one row per sitting: kind columns, `fps`, `episodes`, `started`, `machine`, `kind_fps` (its kind's median episode rate in finished runs)
+              here: str, # the machine (`machine_name`)
+              hours: float = 6, # how recent: sittings started within this many hours of `now`
+              now: pd.Timestamp | None = None, # the time to look back from (None: the clock's, UTC)
+              min_sittings: int = 3, # the sittings a precision's factor needs
+             ) -> dict:
+    "This machine's speed now: {'precision method' and 'precision': (median of its recent sittings' episode rate over their kind's, sittings)}, where there are `min_sittings`."
+    now = pd.Timestamp.now(tz="UTC").tz_localize(None) if now is None else now
+    recent = sittings[(sittings.machine == here) & (sittings.started >= now - pd.Timedelta(hours=hours)) & (sittings.episodes >= 3)
+                      & (sittings.kind_fps > 0)] if len(sittings) else sittings
+    groups = [*((f"{p} {m}", g) for (p, m), g in recent.groupby(["precision", "method"])), *recent.groupby("precision")] if len(recent) else []
+    return {k: (float((g.fps / g.kind_fps).median()), len(g)) for k, g in groups if len(g) >= min_sittings}  # methods do not slow down alike
+
 def rates(root="results", # a run store: every folder below it with a done.json (a zero-shot run: its zero_shot.json) counts
           threads: int | None = 1, # only runs made with this many threads (None: all)
           started: bool = False, # also the unfinished runs with a checkpoint, at their episodes' rate (`episode_rate`)
           here: str | None = None, # the machine to price for (`this_machine()`): a `here` column marks the runs made on it
+          hours: float = 6, # with `here`: its speed now is that of its sittings of the last `hours` (`speed_now`)
+          now: pd.Timestamp | None = None, # the time `hours` counts back from (None: now)
          ) -> pd.DataFrame:
-    "One row per finished (and, if `started`, unfinished) run under `root` made with `threads` threads: its kind, threads, frames/s, machine."
+    "One row per finished (and, if `started`, unfinished) run under `root` made with `threads` threads: its kind, threads, frames/s, machine; `attrs['speed_now']`: `speed_now`."
     from euclid_nb.results import find_runs
-    rows = []
+    rows, sits = [], []
     for r in find_runs(root).itertuples():
         d, cfg = Path(r.run), r.config
         done = (d / "done.json").exists() or (d / "zero_shot.json").exists()
@@ -135,9 +162,17 @@ def rates(root="results", # a run store: every folder below it with a done.json 
         n = (cfg.get("train") or {}).get("threads")
         if threads is not None and n != threads: continue
         rate = wall_rate(d) if done else (episode_rate(d) or (None,))[0]
-        if rate: rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d)})
-    out = pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished", "machine"])
-    if here is not None: out["here"] = out.machine == here
+        if not rate: continue
+        rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d),
+                     "episode_fps": (episode_rate(d) or (math.nan,))[0]})
+        if here is not None: sits += [{**run_kind(cfg), **s} for s in sitting_rates(d).to_dict("records")]
+    out = pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished", "machine", "episode_fps"])
+    if here is not None:
+        out["here"] = out.machine == here
+        kind_fps = out[out.finished.astype(bool)].groupby(KIND, sort=False).episode_fps.median()  # a sitting's pace against its kind's
+        s = pd.DataFrame(sits, columns=[*KIND, "started", "machine", "episodes", "fps"])
+        s["kind_fps"] = [kind_fps.get(k, math.nan) for k in s[KIND].itertuples(index=False, name=None)]
+        out.attrs["speed_now"], out.attrs["hours"] = speed_now(s, here, hours, now), hours
     return out
 
 # %% ../nbs/17b_costs.ipynb #126c624e
@@ -149,7 +184,11 @@ def price(r: pd.DataFrame, # from `rates`
     same = lambda r, *keys: r[np.logical_and.reduce([r[c] == kind[c] for c in keys])] if len(r) else r
     base, kind_keys = ("profile", "precision", "compile"), ("method", "mode", "explore", "heads", "separate")
     runs = lambda n: f"{n} run{'s' * (n != 1)}"
-    def at(use, how, note=""):  # this machine's runs among `use` if it has any, else all of them at its speed
+    def at(use, how, note=""):  # all of `use` at this machine's speed now; else its runs among `use`, else all of them at its speed
+        speeds, whose = r.attrs.get("speed_now") or {}, f"{kind['precision']} {kind['method']}"
+        if now := speeds.get(whose) or speeds.get(whose := kind["precision"]):  # the method's own sittings first
+            return (float(use.wall_fps.median()) * now[0], f"{how} ({runs(len(use))}{note}) x {now[0]:.2f}, this machine's "
+                    f"speed now ({whose} sittings of the last {r.attrs['hours']:g} h: {now[1]})")
         if "here" in use and len(mine := use[use.here.astype(bool)]): return float(mine.wall_fps.median()), f"{how}, this machine ({runs(len(mine))}{note})"
         rate, how = float(use.wall_fps.median()), f"{how} ({runs(len(use))}{note})"
         if not (f := speed_factor(r, kind["method"], kind["mode"], precision=kind["precision"])): return rate, how

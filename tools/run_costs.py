@@ -17,8 +17,10 @@ With --plan: the manifest's runs, grouped by stage (each [[runs]] table's `stage
 wall-clock rate of the finished runs of its kind (one thread each, two side by side, the same profile, precision and
 planner compile): frames over wall seconds once the run learns, evaluations, head selection and snapshots included
 (`euclid_nb.costs.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
-then same method and mode), and says so. Each is priced for this machine: at the rate of the runs of the kind made on
-it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`: that of
+then same method and mode), and says so. Each is priced for this machine: first at its kind's rate times this machine's
+speed now (`euclid_nb.costs.speed_now`: the median, over the sittings it started in the last 6 hours, of each sitting's
+episode rate over its kind's, where it has 3 of them in the kind's precision); else at the rate of the runs of the kind
+made on it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.costs.speed_factor`: that of
 the method's runs in the same mode, where this machine has 3 of them to compare, else the method's, else that of all runs
 if there are 3 of those, always of the kind's precision: none if this machine has fewer than 3 runs in it); the
 `rate_from` column says which. The pricing is `euclid_nb.costs` (nbs/17b_costs.ipynb).
@@ -26,12 +28,12 @@ Zero-shot runs (every head on every task, planning only) are priced at the zero-
 none at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
 `core_hours_left` leaves out the finished runs.
-A second table sums the plan per stage (runs, finished, machine-hours in all and left), and a third gives this machine's
-speed factors per precision, by method and mode (`euclid_nb.costs.speed_factors`), from which the `rate_from` column's come.
+A second table sums the plan per stage (runs, finished, machine-hours in all and left), then a line gives this machine's
+speed now, and a third table its speed factors per precision, by method and mode (`euclid_nb.costs.speed_factors`), from which the `rate_from` column's come.
 With --update FILE, the markdown plan, its stage sums, its totals and the time it was priced replace what stands in FILE between the
 lines `<!-- plan: MANIFEST -->` and `<!-- /plan -->` (MANIFEST as given to --plan); FILE without them is an error.
 """
-import argparse, json, sys
+import argparse, json, os, sys
 from datetime import datetime, timezone
 from pathlib import Path
 import pandas as pd
@@ -89,15 +91,17 @@ def positive_int(s: str) -> int:
     if n < 1: raise argparse.ArgumentTypeError(f"must be an int > 0, got {s!r}")
     return n
 
-def machine_speed(root) -> tuple[str, pd.DataFrame]:
-    "(this machine, `speed_factors` of the runs under `root`): the factors the plan's `rate_from` column applies."
+def machine_speed(root) -> tuple[str, pd.DataFrame, str]:
+    "(this machine, `speed_factors` of the runs under `root`, its speed now in words): the factors the plan's `rate_from` column applies."
     here = this_machine()
-    return here, speed_factors(rates(root, started=True, here=here))
+    r = rates(root, started=True, here=here)
+    now = "; ".join(f"{p}: x {f:.2f} ({n} sittings)" for p, (f, n) in sorted(r.attrs["speed_now"].items())) or "none (fewer than 3 sittings in every precision)"
+    return here, speed_factors(r), f"This machine's speed now, from its sittings of the last {r.attrs['hours']:g} h (each sitting's episode rate over its kind's; it comes first where a precision has 3): {now}."
 
 def main(a, ap) -> None:
     if a.plan:
         p = plan(a.plan, a.root, a.workers)
-        here, speeds = machine_speed(a.root)
+        here, speeds, now_line = machine_speed(a.root)
         speed_line = (f"This machine ({here}) against the runs made elsewhere, per precision by method and mode (each run's rate over "
                       f"its kind's median elsewhere; a group needs 3 runs for the pricing to use it):")
         if a.update:
@@ -105,14 +109,14 @@ def main(a, ap) -> None:
             update(Path(a.update), a.plan, f"Priced on {when} by `python tools/run_costs.py --plan {a.plan} --update {a.update}`. "
                                             f"By stage, at {a.workers} runs at a time:\n\n{_markdown(by_stage(p, a.workers))}\n\n"
                                             f"By stage and kind:\n\n{_markdown(p)}\n\n{totals(p, a.workers)}\n\n"
-                                            f"{speed_line}\n\n{_markdown(speeds)}")
+                                            f"{now_line}\n\n{speed_line}\n\n{_markdown(speeds)}")
             print(f"run_costs: the plan of {a.plan} written into {a.update} ({totals(p, a.workers)})")
         else:
             print(_markdown(p) if a.markdown else p.to_string(index=False))
             st = by_stage(p, a.workers)
             print("\n" + (_markdown(st) if a.markdown else st.to_string(index=False)))
             print(f"\n{totals(p, a.workers)}")
-            print(f"\n{speed_line}\n" + (_markdown(speeds) if a.markdown else speeds.to_string(index=False)))
+            print(f"\n{now_line}\n\n{speed_line}\n" + (_markdown(speeds) if a.markdown else speeds.to_string(index=False)))
     else:
         print(costs(a.root, a.experiments.split(",") if a.experiments else None).to_string(index=False))
 
@@ -130,3 +134,5 @@ if __name__ == "__main__":
     try: main(a, ap)
     except (ConfigError, ValueError) as e:  # a bad manifest, root or experiment id (`find_runs`): one line, exit 2 as argparse's
         print(f"run_costs: {e}", file=sys.stderr); sys.exit(2)
+    except BrokenPipeError:  # `run_costs.py --plan M | head`: the reader went away; stop quietly, as `euclid` does
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno()); sys.exit(141)
