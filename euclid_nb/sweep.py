@@ -440,9 +440,15 @@ class _Pool:
         s = self.to_ckpt[r.name]
         return math.isnan(s) or s * 1.1 + self.margin_s <= self.deadline - time.time()
 
+    def ends_by_grace(self, r: Run) -> bool:
+        "With `grace_s`: `r`, started now, is expected to end within the grace after the deadline (its price, +10% and `margin_s`)."
+        need = self.need_s(r)
+        return bool(self.grace_s) and not math.isnan(need) and need * 1.1 + self.margin_s <= self.deadline + self.grace_s - time.time()
+
     def head_start(self, queue: list):
-        "`fill_idle`: a slot that no waiting run can use before the deadline starts the first held run that would reach a checkpoint (stopped at the deadline, it keeps it)."
+        "`fill_idle`: a slot that no waiting run can use before the deadline starts the first held run that would reach a checkpoint (stopped at the deadline, it keeps it); one that `ends_by_grace` first."
         ready = [r for r in queue if r.name in self.held and self.runnable_here(r) and (not r.after or self.status.get(r.after) in ("done", "skipped"))]
+        ready.sort(key=lambda r: not self.ends_by_grace(r))  # it finishes (its own pace then graces it): a fresh clone keeps that, not a head start
         for r in ready:
             if self.keeps_something(r):
                 queue.remove(r); self.filling.add(r.name); self.start(r)
