@@ -161,10 +161,10 @@ def rates(root="results", # a run store: every folder below it with a done.json 
         if not done and not (started and (d / "checkpoint.pt").exists()): continue
         n = (cfg.get("train") or {}).get("threads")
         if threads is not None and n != threads: continue
-        rate = wall_rate(d) if done else (episode_rate(d) or (None,))[0]
-        if not rate: continue
-        rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d),
-                     "episode_fps": (episode_rate(d) or (math.nan,))[0]})
+        ep = (episode_rate(d) or (math.nan,))[0]  # its learning episodes' pace: an unfinished run's rate, and a sitting's yardstick
+        rate = wall_rate(d) if done else ep
+        if not rate or math.isnan(rate): continue
+        rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d), "episode_fps": ep})
         if here is not None: sits += [{**run_kind(cfg), **s} for s in sitting_rates(d).to_dict("records")]
     out = pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished", "machine", "episode_fps"])
     if here is not None:

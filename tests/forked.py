@@ -36,5 +36,6 @@ def run_euclid(argv, fault=None, cwd=None, env=None, timeout=600) -> subprocess.
         out.touch(); err.touch()  # a child that dies before it writes leaves them empty
         p = _context().Process(target=_child, args=(list(argv), fault, str(cwd or os.getcwd()), dict(env or {}), out, err))
         p.start(); p.join(timeout)
-        if p.exitcode is None: p.kill(); p.join()
+        if p.exitcode is None:  # killed here it would read -9, as a fault's kill does: a hung run must fail the test instead
+            p.kill(); p.join(); raise TimeoutError(f"euclid {' '.join(map(str, argv))} ran past {timeout} s:\n{err.read_text()[-2000:]}")
         return subprocess.CompletedProcess(["euclid", *argv], p.exitcode, out.read_text(), err.read_text())

@@ -225,3 +225,8 @@ def test_full_disk_names_the_file_and_the_intact_checkpoint(capsys, tmp_path, mo
     code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
     assert code == 1 and "No space left on device" in err and "checkpoint.pt.tmp" in err, err
     assert "the last checkpoint (frame 200) is intact" in err and "Traceback" not in err, err
+
+def test_a_forked_run_that_hangs_fails_instead_of_reading_as_killed(tmp_path):
+    "tests/forked.py: past its timeout a run raises, so a hung run cannot pass as a fault's SIGKILL (-9)."
+    with pytest.raises(TimeoutError, match="ran past 20 s"):
+        run_euclid([*SCRATCH, "--out", str(tmp_path / "run"), "--no-progress"], fault="pause_episode::1", cwd=ROOT, env=ENV, timeout=20)
