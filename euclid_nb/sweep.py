@@ -389,7 +389,7 @@ class _Pool:
         "Without a deadline, always; with one: `r` is expected to end before it (`costs.seconds_left` at its kind's price, +10% and `margin_s`)."
         if self.deadline is None: return True
         need, left = self.need_s(r), self.deadline - time.time()
-        if not math.isnan(need) and need * 1.1 + self.margin_s <= left: return True
+        if self.ends_by(need, self.deadline): return True
         if r.name not in self.held:  # say it once
             self.held[r.name] = ("no finished run of its kind to say how long it takes" if math.isnan(need) else
                                  f"needs about {need / 60:.0f} min ({(need * 1.1 + self.margin_s) / 60:.0f} with the 10% and "
@@ -440,10 +440,13 @@ class _Pool:
         s = self.to_ckpt[r.name]
         return math.isnan(s) or s * 1.1 + self.margin_s <= self.deadline - time.time()
 
+    def ends_by(self, need: float, until: float) -> bool:
+        "A run that needs `need` seconds (nan: unpriced), started now, is expected to end by the time `until` (+10% and `margin_s`)."
+        return not math.isnan(need) and need * 1.1 + self.margin_s <= until - time.time()
+
     def ends_by_grace(self, r: Run) -> bool:
-        "With `grace_s`: `r`, started now, is expected to end within the grace after the deadline (its price, +10% and `margin_s`)."
-        need = self.need_s(r)
-        return bool(self.grace_s) and not math.isnan(need) and need * 1.1 + self.margin_s <= self.deadline + self.grace_s - time.time()
+        "With `grace_s`: `r`, started now, is expected to end within the grace after the deadline (`ends_by`)."
+        return bool(self.grace_s) and self.ends_by(self.need_s(r), self.deadline + self.grace_s)
 
     def head_start(self, queue: list):
         "`fill_idle`: a slot that no waiting run can use before the deadline starts the first held run that would reach a checkpoint (stopped at the deadline, it keeps it); one that `ends_by_grace` first."
