@@ -13,9 +13,10 @@ from .config import ConfigError, make_config  # euclid_nb.envs (dm_control) is i
 
 # %% auto #0
 __all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
-           'learning_start', 'machine_name', 'this_machine', 'run_machine', 'sitting_rates', 'speed_now', 'rates',
-           'price', 'speed_ratios', 'speed_factor', 'speed_factors', 'zero_shot_frames', 'run_frames',
-           'checkpoint_frame', 'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
+           'learning_start', 'machine_name', 'this_machine', 'kept_sittings', 'run_machine', 'sitting_rates',
+           'speed_now', 'rates', 'price', 'speed_ratios', 'speed_factor', 'speed_factors', 'zero_shot_frames',
+           'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left', 'seconds_left', 'seconds_to_checkpoint',
+           'plan']
 
 # %% ../nbs/17b_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
@@ -113,23 +114,33 @@ def this_machine() -> str:
     from euclid_nb.rundir import machine_info  # torch: the GPU's name
     return machine_name(machine_info())
 
-def run_machine(d: Path) -> str | None:
-    "The machine a run was made on (`machine_name` of its sittings.csv's rows): None if unrecorded (runs before 2026-12-20), 'mixed' if its sittings differ."
-    try: s = pd.read_csv(Path(d) / "sittings.csv", dtype=str, keep_default_na=False)
+def kept_sittings(s: pd.DataFrame, # a run's sittings.csv, in start order: `from_frame` (a zero-shot run's: `tasks_done`)
+                 ) -> pd.DataFrame:
+    "The sittings whose work the run still holds, each with `until`: the lowest start (`from_frame`) of the sittings after it."
+    starts = [int(f) for f in s.get("from_frame", s.get("tasks_done", pd.Series(range(len(s)), index=s.index)))]  # neither: every sitting kept
+    until = [min(starts[i + 1:], default=math.inf) for i in range(len(starts))]  # a later start from an earlier checkpoint (or from 0) rewrote the rest
+    return s.assign(until=until)[[f < u for f, u in zip(starts, until)]]
+
+def _sittings(d: Path) -> pd.DataFrame | None:
+    try: return pd.read_csv(Path(d) / "sittings.csv", dtype=str, keep_default_na=False)
     except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None
-    names = {machine_name(row) for row in s.to_dict("records")}
+
+def run_machine(d: Path) -> str | None:
+    "The machine a run was made on (`machine_name` of its kept sittings): None if unrecorded (runs before 2026-12-20), 'mixed' if they differ."
+    if (s := _sittings(d)) is None: return None
+    names = {machine_name(row) for row in kept_sittings(s).to_dict("records")}  # a sitting whose frames were redone made none of the run
     return names.pop() if len(names) == 1 else "mixed" if names else None
 
 def sitting_rates(d: Path) -> pd.DataFrame:
-    "A run's sittings (sittings.csv) with their own pace: started (UTC), machine, learning episodes, fps (their median frames/s)."
+    "A run's kept sittings (`kept_sittings`) with their own pace: started (UTC), machine, learning episodes, fps (their median frames/s)."
     cols = ["started", "machine", "episodes", "fps"]
-    try:
-        s = pd.read_csv(Path(d) / "sittings.csv", dtype=str, keep_default_na=False)
-        t = pd.read_csv(Path(d) / "train.csv", usecols=["frame", "fps", "updates"]).dropna()
+    try: t = pd.read_csv(Path(d) / "train.csv", usecols=["frame", "fps", "updates"]).dropna()
     except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return pd.DataFrame(columns=cols)
-    t, ends = t[t.updates > 0], [int(f) for f in s.from_frame[1:]] + [math.inf]  # a resumed run's train.csv starts again at its checkpoint
-    rows = [{"started": pd.Timestamp(row["started_utc"]), "machine": machine_name(row), "episodes": len(mine := t[(t.frame > int(row["from_frame"])) & (t.frame <= end)]),
-             "fps": float(mine.fps.median()) if len(mine) else math.nan} for row, end in zip(s.to_dict("records"), ends)]
+    if (s := _sittings(d)) is None: return pd.DataFrame(columns=cols)
+    t = t[t.updates > 0]  # a resumed run's train.csv starts again at its checkpoint, so each kept sitting's episodes are those up to `until`
+    rows = [{"started": pd.Timestamp(row["started_utc"]), "machine": machine_name(row),
+             "episodes": len(mine := t[(t.frame > int(row["from_frame"])) & (t.frame <= row["until"])]),
+             "fps": float(mine.fps.median()) if len(mine) else math.nan} for row in kept_sittings(s).to_dict("records")]
     return pd.DataFrame(rows, columns=cols)
 
 def speed_now(sittings: pd.DataFrame, # one row per sitting: kind columns, `fps`, `episodes`, `started`, `machine`, `kind_fps` (its kind's median episode rate in finished runs)
