@@ -12,8 +12,8 @@ import pandas as pd
 
 # %% auto #0
 __all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'welch_df',
-           'compare', 'seeds_to_decide', 'parity_verdict', 'paired_runs', 'task_order', 'plot_curves', 'final_returns',
-           'plot_final', 'figure_path']
+           'compare', 'seeds_to_decide', 'welch_p', 'holm', 'parity_verdict', 'paired_runs', 'task_order',
+           'plot_curves', 'final_returns', 'plot_final', 'figure_path']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -203,6 +203,32 @@ def seeds_to_decide(a, # the method's value per seed
         lo, hi = _t_interval(d, (sa + sb) / n, welch_df(sa / n, sb / n, n, n), level)
         if lo > 0 or hi < 0: return str(n)
     return f"> {most}"
+
+# %% ../nbs/12_results.ipynb #8e6f7967
+def welch_p(a, # the method's value per seed
+            b, # the baseline's value per seed
+           ) -> float:
+    "Two-sided p-value of Welch's t-test of `a`'s and `b`'s means (nan with one seed a side)."
+    from scipy import stats
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if min(a.size, b.size) < 2: return float("nan")
+    va, vb, diff = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size, float(a.mean() - b.mean())
+    if va + vb == 0: return 0.0 if diff else 1.0  # no spread: the difference is exact
+    return float(2 * stats.t.sf(abs(diff) / np.sqrt(va + vb), welch_df(va, vb, a.size, b.size)))
+
+def holm(claims, # (a, b) per claim: the method's and the baseline's values per seed
+         level: float = 0.95, # the whole table's coverage: every verdict holds at once with this probability
+        ) -> list:
+    "Each claim's verdict (as `compare`'s) under Holm's step-down over all of them: family-wise `level`, Welch t-intervals."
+    alpha, m = 1 - level, len(claims)
+    p = [welch_p(a, b) for a, b in claims]
+    out, going = [None] * m, True
+    few = [min(np.size(a), np.size(b)) < 3 for a, b in claims]  # `verdict` never decides these: they go last, not to stop the rest
+    for k, i in enumerate(sorted(range(m), key=lambda i: (few[i], p[i]))):
+        v = compare(*claims[i], level=1 - alpha / (m - k))["verdict"]
+        going = going and v in ("holds", "does not hold")
+        out[i] = v if going or v.startswith("inconclusive") else "inconclusive at this budget"  # past the first undecided: none decided
+    return out
 
 # %% ../nbs/12_results.ipynb #5cb84600
 def parity_verdict(low: float, # the interval's lower end, of a difference (e.g. bf16 minus fp32)

@@ -31,7 +31,7 @@ def test_every_section_renders_from_a_full_study(tmp_path):
     assert "| walker_flip | " in text and "(n=5) | " in text and "(n=3) |" in text  # 5 seeds model-based and DDPG + Disagreement and CIC, 3 APT and DIAYN
     assert "| EUCLID (disagreement) | " in text and "5 x 4 |" in text and "3 x 4 |" in text  # the rliable table
     assert "holds" in text  # EUCLID's made-up returns beat DDPG's by far
-    assert "all at once" in text  # the per-task claims' Bonferroni column
+    assert "all at once" in text  # the per-task claims' all-at-once (Holm) column
     assert "full reuse minus fresh encoder" in text and "100k minus 20k PT frames" in text
     assert text.count("spread over heads / evaluation noise") == 5  # RQ4(a): one line per pre-training run
     assert "[bf16]" not in text  # stage P's bf16 fine-tunings belong to nb 15's parity test, not to the fp32 tables
