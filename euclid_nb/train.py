@@ -192,6 +192,9 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
             return out
         remove_stale_tmp(out)
         evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
+        if progress and not (out / "checkpoint.pt").exists() and any(len(l.rows()) for l in (evals, trains)):
+            print(f"{out}: its logs have no checkpoint.pt beside them (stopped before its first checkpoint, or copied without it): "
+                  "it starts again from frame 0 and rewrites them", file=sys.stderr)
         st, heads = _resume(out, agent, buffer, evals, trains)
         record_sitting(out, from_frame=st.frame)  # sittings.csv: when, from which frame, on what machine
         loop = TrainLoop(cfg, out, mode, agent, buffer, env, eval_envs, task, evals, trains, st, heads, snapshot, progress)
