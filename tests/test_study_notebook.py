@@ -35,6 +35,9 @@ def test_every_section_renders_from_a_full_study(tmp_path):
     assert "full reuse minus fresh encoder" in text and "100k minus 20k PT frames" in text
     assert text.count("spread over heads / evaluation noise") == 5  # RQ4(a): one line per pre-training run
     assert "[bf16]" not in text  # stage P's bf16 fine-tunings belong to nb 15's parity test, not to the fp32 tables
+    for q in ("Table 1: EUCLID beats each baseline", "RQ3: more pre-training helps", "RQ4 (b): one backbone beats separate models",
+              "RQ5: every pre-trained component helps", "RQ1: a world model helps each explorer"):
+        assert q in text, q  # the summary of every question's verdict (and, from the assert above, none "not run yet")
     assert sorted((ROOT / "figures").iterdir()) == before  # IN_TEST: no tracked figure rewritten
 
 def test_a_study_in_progress_says_what_is_missing(tmp_path):
@@ -44,3 +47,4 @@ def test_a_study_in_progress_says_what_is_missing(tmp_path):
     assert "inconclusive (n = 1 vs 1: too few seeds)" in text
     assert "1 seeds x 4 tasks" in text
     assert "| walker_stand | - | " in text  # EUCLID's cell in Table 1 is empty
+    assert "not run yet (stage 5" not in text and "RQ5: every pre-trained component helps" in text  # one seed of each: in the summary, not missing
