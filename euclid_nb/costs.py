@@ -125,18 +125,22 @@ def _sittings(d: Path) -> pd.DataFrame | None:
     try: return pd.read_csv(Path(d) / "sittings.csv", dtype=str, keep_default_na=False)
     except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return None
 
-def run_machine(d: Path) -> str | None:
+def run_machine(d: Path, # the run folder
+                sittings: pd.DataFrame | None = None, # its sittings.csv, if read already (None: read it)
+               ) -> str | None:
     "The machine a run was made on (`machine_name` of its kept sittings): None if unrecorded (runs before 2026-12-20), 'mixed' if they differ."
-    if (s := _sittings(d)) is None: return None
+    if (s := _sittings(d) if sittings is None else sittings) is None: return None
     names = {machine_name(row) for row in kept_sittings(s).to_dict("records")}  # a sitting whose frames were redone made none of the run
     return names.pop() if len(names) == 1 else "mixed" if names else None
 
-def sitting_rates(d: Path) -> pd.DataFrame:
+def sitting_rates(d: Path, # the run folder
+                  sittings: pd.DataFrame | None = None, # its sittings.csv, if read already (None: read it)
+                 ) -> pd.DataFrame:
     "A run's kept sittings (`kept_sittings`) with their own pace: started (UTC), machine, learning episodes, fps (their median frames/s)."
     cols = ["started", "machine", "episodes", "fps"]
     try: t = pd.read_csv(Path(d) / "train.csv", usecols=["frame", "fps", "updates"]).dropna()
     except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError): return pd.DataFrame(columns=cols)
-    if (s := _sittings(d)) is None: return pd.DataFrame(columns=cols)
+    if (s := _sittings(d) if sittings is None else sittings) is None: return pd.DataFrame(columns=cols)
     t = t[t.updates > 0]  # a resumed run's train.csv starts again at its checkpoint, so each kept sitting's episodes are those up to `until`
     rows = [{"started": pd.Timestamp(row["started_utc"]), "machine": machine_name(row),
              "episodes": len(mine := t[(t.frame > int(row["from_frame"])) & (t.frame <= row["until"])]),
@@ -175,8 +179,9 @@ def rates(root="results", # a run store: every folder below it with a done.json 
         ep = (episode_rate(d) or (math.nan,))[0]  # its learning episodes' pace: an unfinished run's rate, and a sitting's yardstick
         rate = wall_rate(d) if done else ep
         if not rate or math.isnan(rate): continue
-        rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d), "episode_fps": ep})
-        if here is not None: sits += [{**run_kind(cfg), **s} for s in sitting_rates(d).to_dict("records")]
+        s = _sittings(d)  # read once, for the run's machine and its sittings' pace
+        rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d, s), "episode_fps": ep})
+        if here is not None: sits += [{**run_kind(cfg), **row} for row in sitting_rates(d, s).to_dict("records")]
     out = pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished", "machine", "episode_fps"])
     if here is not None:
         out["here"] = out.machine == here

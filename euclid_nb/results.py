@@ -151,6 +151,11 @@ def welch_df(va: float, # the method's squared standard error (variance over see
     "Welch-Satterthwaite degrees of freedom of a difference of two means (1 when neither side has spread)."
     return (va + vb) ** 2 / (va ** 2 / (na - 1) + vb ** 2 / (nb - 1)) if va + vb > 0 else 1.0
 
+def _welch(a: np.ndarray, b: np.ndarray) -> tuple:
+    "(mean difference a - b, its squared standard error, Welch's degrees of freedom): two seeds a side at least."
+    va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+    return float(a.mean() - b.mean()), va + vb, welch_df(va, vb, a.size, b.size)
+
 def _t_interval(diff: float, # the difference of means
                 var: float, # its estimated variance (the squared standard error)
                 df: float, # degrees of freedom of the t quantile
@@ -181,9 +186,7 @@ def compare(a, # the method's value per seed
         lo, hi = (float(x) for x in np.quantile(d, q))
     elif min(a.size, b.size) < 2: lo = hi = float("nan")  # one seed has no spread to estimate: no interval
     elif paired: lo, hi = _t_interval(diff, (a - b).var(ddof=1) / a.size, a.size - 1, level)
-    else:
-        va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
-        lo, hi = _t_interval(diff, va + vb, welch_df(va, vb, a.size, b.size), level)
+    else: lo, hi = _t_interval(*_welch(a, b), level)
     from euclid_nb.aggregate import verdict  # one rule for every claim: the interval against 0, at least 3 seeds
     return {"diff": diff, "low": lo, "high": hi, "n_a": int(a.size), "n_b": int(b.size),
             "interval": ("paired " if paired else "") + ("bootstrap" if method == "bootstrap" else "t" if paired else "Welch t"),
@@ -212,9 +215,9 @@ def welch_p(a, # the method's value per seed
     from scipy import stats
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if min(a.size, b.size) < 2: return float("nan")
-    va, vb, diff = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size, float(a.mean() - b.mean())
-    if va + vb == 0: return 0.0 if diff else 1.0  # no spread: the difference is exact
-    return float(2 * stats.t.sf(abs(diff) / np.sqrt(va + vb), welch_df(va, vb, a.size, b.size)))
+    diff, var, df = _welch(a, b)
+    if var == 0: return 0.0 if diff else 1.0  # no spread: the difference is exact
+    return float(2 * stats.t.sf(abs(diff) / np.sqrt(var), df))
 
 def holm(claims, # (a, b) per claim: the method's and the baseline's values per seed
          level: float = 0.95, # the whole table's coverage: every verdict holds at once with this probability

@@ -121,10 +121,13 @@ def _checkpoint_note(ckpt: Path, frame: int) -> str:
     return (f"the last checkpoint (frame {frame}) is intact" if ckpt.exists()
             else "there is no checkpoint yet, so the rerun starts again from frame 0")
 
-def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog):
+def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog, progress: bool = True):
     "Loop state and head-selection state from `out`'s checkpoint; logs put back as they were then."
     ckpt = out / "checkpoint.pt"
-    if not ckpt.exists():  # killed before its first checkpoint: nothing durable, start again cleanly
+    if not ckpt.exists():  # killed before its first checkpoint (or copied without it): nothing durable, start again cleanly
+        if progress and any(len(l.rows()) for l in (evals, trains)):
+            print(f"{out}: its logs have no checkpoint.pt beside them (stopped before its first checkpoint, or copied without it): "
+                  "it starts again from frame 0 and rewrites them", file=sys.stderr)
         for f in (evals.path, trains.path, out / "head_selection.json"): f.unlink(missing_ok=True)
         evals.restore(""); trains.restore("")
         return LoopState(), {"returns": [], "chosen": None}
@@ -192,10 +195,7 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
             return out
         remove_stale_tmp(out)
         evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
-        if progress and not (out / "checkpoint.pt").exists() and any(len(l.rows()) for l in (evals, trains)):
-            print(f"{out}: its logs have no checkpoint.pt beside them (stopped before its first checkpoint, or copied without it): "
-                  "it starts again from frame 0 and rewrites them", file=sys.stderr)
-        st, heads = _resume(out, agent, buffer, evals, trains)
+        st, heads = _resume(out, agent, buffer, evals, trains, progress)
         record_sitting(out, from_frame=st.frame)  # sittings.csv: when, from which frame, on what machine
         loop = TrainLoop(cfg, out, mode, agent, buffer, env, eval_envs, task, evals, trains, st, heads, snapshot, progress)
         return loop.run(stop_at_frame)
