@@ -1,5 +1,5 @@
 "nbs/30_walker_cpubench.ipynb end to end on a synthetic run store: every section renders, with the right sample sizes."
-import os
+import os, re
 from pathlib import Path
 import nbformat
 from nbclient import NotebookClient
@@ -20,7 +20,8 @@ def run_study(results: Path) -> str:
     for c in nb.cells:
         for o in c.get("outputs", []):
             assert o.output_type != "error", f"{o.ename}: {o.evalue}"
-            out.append(o.get("text", "") + "".join(o.get("data", {}).get("text/plain", "")))
+            data = o.get("data", {})
+            out.append(o.get("text", "") + "".join(data.get("text/markdown", data.get("text/plain", ""))))  # a Markdown output by its text
     return "\n".join(out)
 
 def test_every_section_renders_from_a_full_study(tmp_path):
@@ -38,6 +39,7 @@ def test_every_section_renders_from_a_full_study(tmp_path):
     for q in ("Table 1: EUCLID beats each baseline", "RQ3: more pre-training helps", "RQ4 (b): one backbone beats separate models",
               "RQ5: every pre-trained component helps", "RQ1: a world model helps each explorer"):
         assert q in text, q  # the summary of every question's verdict (and, from the assert above, none "not run yet")
+    assert re.search(r"head minus seed variance of the zero-shot return \| [^|]+ \| 5 \|", text)  # RQ4(a)'s one-sided claims name their seeds
     assert sorted((ROOT / "figures").iterdir()) == before  # IN_TEST: no tracked figure rewritten
 
 def test_a_study_in_progress_says_what_is_missing(tmp_path):
