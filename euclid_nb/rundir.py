@@ -11,9 +11,10 @@ from .config import Config, ConfigError  # torch is imported where it is used: t
 
 # %% auto #0
 __all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'SITTINGS_FILE', 'RunError',
-           'RunInterrupted', 'Terminated', 'handle_sigterm', 'tmp_path', 'atomic_write', 'remove_stale_tmp', 'CSVLog',
-           'RunLock', 'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir', 'unpickling_refusal',
-           'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished', 'machine_info', 'record_sitting']
+           'RunInterrupted', 'Terminated', 'handle_sigterm', 'sigterm_pending', 'tmp_path', 'atomic_write',
+           'remove_stale_tmp', 'CSVLog', 'RunLock', 'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir',
+           'unpickling_refusal', 'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished', 'machine_info',
+           'record_sitting']
 
 # %% ../nbs/10a_rundir.ipynb #5d5b9312
 class RunError(Exception):
@@ -27,12 +28,20 @@ class RunInterrupted(RunError):
 class Terminated(KeyboardInterrupt):
     "SIGTERM, raised where the process is (see `handle_sigterm`)."
 
-def _raise_terminated(signum, frame): raise Terminated()
+_sigterm = {"received": False}  # set by the handler, read (and cleared) by `sigterm_pending`
+
+def _raise_terminated(signum, frame): _sigterm["received"] = True; raise Terminated()
 
 def handle_sigterm():
     "Turn SIGTERM into `Terminated`, so a run stops the way Ctrl-C stops it (main thread only; elsewhere a no-op)."
     import threading
+    _sigterm["received"] = False
     if threading.current_thread() is threading.main_thread(): signal.signal(signal.SIGTERM, _raise_terminated)
+
+def sigterm_pending() -> bool:
+    "Whether SIGTERM came since the last call (cleared): a loop raises `Terminated` again if code it called caught the first."
+    got, _sigterm["received"] = _sigterm["received"], False
+    return got
 
 # %% ../nbs/10a_rundir.ipynb #1982d4ff
 def tmp_path(path) -> Path:

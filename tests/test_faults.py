@@ -80,9 +80,35 @@ def test_ctrl_c_and_sigterm_say_how_to_resume(baseline, tmp_path, sig, code, wor
     p = subprocess.Popen([*EUCLID, *SCRATCH, "--out", str(out), "--no-progress", "--frames", "4000"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT)
     while not (out / "checkpoint.pt").exists() and p.poll() is None: time.sleep(0.05)
+    masks = _signal_masks(p.pid)  # said on failure: a signal blocked in the child would let it run to its end (exit 0)
     p.send_signal(sig); _, err = p.communicate(timeout=60)
-    assert p.returncode == code and f"{word} at frame" in err and "rerun the same command to resume" in err, err
+    assert p.returncode == code and f"{word} at frame" in err and "rerun the same command to resume" in err, (p.returncode, masks, err)
     assert "Traceback" not in err and "the last checkpoint (frame" in err, err
+
+def _signal_masks(pid) -> str:
+    "The signal lines of /proc/PID/status (blocked, ignored, caught), or why not."
+    try: return " ".join(l for l in Path(f"/proc/{pid}/status").read_text().splitlines() if l.startswith(("SigBlk", "SigIgn", "SigCgt")))
+    except OSError as e: return f"no /proc/{pid}/status ({e.strerror})"
+
+SWALLOWS_SIGTERM = """
+import os, signal, sys, time
+from euclid_nb.train import TrainLoop
+end_episode = TrainLoop.end_episode
+def swallowing(self, ep):  # at frame 300, SIGTERM lands in code that catches everything (a library's `except BaseException`)
+    if self.st.frame == 300:
+        try: os.kill(os.getpid(), signal.SIGTERM); time.sleep(0.01)  # the handler raises in here
+        except BaseException: print("swallowed", file=sys.stderr)
+    return end_episode(self, ep)
+TrainLoop.end_episode = swallowing
+from euclid_nb.cli import main; main()
+"""
+
+def test_a_sigterm_whose_exception_is_swallowed_still_stops_the_run(tmp_path):
+    out = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-c", SWALLOWS_SIGTERM, *SCRATCH, "--out", str(out), "--no-progress", "--frames", "4000"],
+                       capture_output=True, text=True, env=ENV, cwd=ROOT, timeout=300)
+    assert r.returncode == 143 and "swallowed" in r.stderr and "terminated at frame 300" in r.stderr, (r.returncode, r.stderr)
+    assert "Traceback" not in r.stderr and not (out / "done.json").exists(), r.stderr
 
 def test_one_process_per_run_folder(baseline, tmp_path):
     out = tmp_path / "run"
