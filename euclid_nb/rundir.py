@@ -11,7 +11,7 @@ from .config import Config, ConfigError  # torch is imported where it is used: t
 
 # %% auto #0
 __all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'SITTINGS_FILE', 'RunError',
-           'RunInterrupted', 'Terminated', 'handle_sigterm', 'sigterm_pending', 'tmp_path', 'atomic_write',
+           'RunInterrupted', 'Terminated', 'handle_sigterm', 'stop_pending', 'tmp_path', 'atomic_write',
            'remove_stale_tmp', 'CSVLog', 'RunLock', 'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir',
            'unpickling_refusal', 'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished', 'machine_info',
            'record_sitting']
@@ -28,20 +28,24 @@ class RunInterrupted(RunError):
 class Terminated(KeyboardInterrupt):
     "SIGTERM, raised where the process is (see `handle_sigterm`)."
 
-_sigterm = {"received": False}  # set by the handler, read (and cleared) by `sigterm_pending`
+_stop = {"by": None}  # the exception of the stop signal that came, set by the handlers, read (and cleared) by `stop_pending`
 
-def _raise_terminated(signum, frame): _sigterm["received"] = True; raise Terminated()
+def _raise_terminated(signum, frame): _stop["by"] = Terminated; raise Terminated()
+
+def _raise_interrupted(signum, frame): _stop["by"] = KeyboardInterrupt; signal.default_int_handler(signum, frame)
 
 def handle_sigterm():
-    "Turn SIGTERM into `Terminated`, so a run stops the way Ctrl-C stops it (main thread only; elsewhere a no-op)."
+    "Turn SIGTERM into `Terminated`, so a run stops the way Ctrl-C stops it; both also leave a flag (main thread only; elsewhere a no-op)."
     import threading
-    _sigterm["received"] = False
-    if threading.current_thread() is threading.main_thread(): signal.signal(signal.SIGTERM, _raise_terminated)
+    _stop["by"] = None
+    if threading.current_thread() is not threading.main_thread(): return
+    signal.signal(signal.SIGTERM, _raise_terminated)
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler: signal.signal(signal.SIGINT, _raise_interrupted)  # not an ignored one (`nohup ... &`)
 
-def sigterm_pending() -> bool:
-    "Whether SIGTERM came since the last call (cleared): a loop raises `Terminated` again if code it called caught the first."
-    got, _sigterm["received"] = _sigterm["received"], False
-    return got
+def stop_pending() -> type | None:
+    "The exception of a stop signal that came since the last call (then cleared), or None: a loop raises it again if code it called caught the first."
+    by, _stop["by"] = _stop["by"], None
+    return by
 
 # %% ../nbs/10a_rundir.ipynb #1982d4ff
 def tmp_path(path) -> Path:

@@ -17,7 +17,7 @@ from .envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from .buffer import ReplayBuffer
 from .loop_agent import LoopAgent, check_mode
 from .snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
-from .rundir import (RunError, RunInterrupted, Terminated, sigterm_pending, CSVLog, atomic_write, check_out_dir, open_run_dir, record_sitting,
+from .rundir import (RunError, RunInterrupted, Terminated, stop_pending, CSVLog, atomic_write, check_out_dir, open_run_dir, record_sitting,
                               prepare_run_dir, snapshot_ref, remove_stale_tmp, save_checkpoint, load_checkpoint, mark_done, finished)
 
 # %% auto #0
@@ -342,7 +342,7 @@ def run(self: TrainLoop, stop_at_frame: int | None = None, # stop (as if killed)
     st = self.st
     try:
         while st.frame < self.budget:
-            if sigterm_pending(): raise Terminated()  # its first `Terminated` was caught on the way (`sigterm_pending`)
+            if (stop := stop_pending()): raise stop()  # Ctrl-C or SIGTERM whose first exception was caught on the way (`stop_pending`)
             if self.evaluation_due(): self.evaluation()
             ep = self.episode()
             if ep["selecting"]: self.head_selection(ep["return"])
@@ -354,7 +354,7 @@ def run(self: TrainLoop, stop_at_frame: int | None = None, # stop (as if killed)
             self.evaluation(); self.checkpoint()
         mark_done(self.out, st.frame, time.time() - self.t0)
     except KeyboardInterrupt as e:
-        self.bar.close(); sigterm_pending()  # handled: nothing left pending for a next run in this process
+        self.bar.close(); stop_pending()  # handled: nothing left pending for a next run in this process
         raise RunInterrupted(f"{'terminated' if isinstance(e, Terminated) else 'interrupted'} at frame {st.frame}; "
                              f"{_checkpoint_note(self.ckpt, self.last_ckpt)}; rerun the same command to resume",
                              code=143 if isinstance(e, Terminated) else 130) from None

@@ -90,24 +90,25 @@ def _signal_masks(pid) -> str:
     try: return " ".join(l for l in Path(f"/proc/{pid}/status").read_text().splitlines() if l.startswith(("SigBlk", "SigIgn", "SigCgt")))
     except OSError as e: return f"no /proc/{pid}/status ({e.strerror})"
 
-SWALLOWS_SIGTERM = """
+SWALLOWS_SIGNAL = """
 import os, signal, sys, time
 from euclid_nb.train import TrainLoop
 end_episode = TrainLoop.end_episode
-def swallowing(self, ep):  # at frame 300, SIGTERM lands in code that catches everything (a library's `except BaseException`)
+def swallowing(self, ep):  # at frame 300, the signal lands in code that catches everything (a library's `except BaseException`)
     if self.st.frame == 300:
-        try: os.kill(os.getpid(), signal.SIGTERM); time.sleep(0.01)  # the handler raises in here
+        try: os.kill(os.getpid(), signal.{sig}); time.sleep(0.01)  # the handler raises in here
         except BaseException: print("swallowed", file=sys.stderr)
     return end_episode(self, ep)
 TrainLoop.end_episode = swallowing
 from euclid_nb.cli import main; main()
 """
 
-def test_a_sigterm_whose_exception_is_swallowed_still_stops_the_run(tmp_path):
+@pytest.mark.parametrize("sig,code,word", [("SIGINT", 130, "interrupted"), ("SIGTERM", 143, "terminated")])
+def test_a_stop_signal_whose_exception_is_swallowed_still_stops_the_run(tmp_path, sig, code, word):
     out = tmp_path / "run"
-    r = subprocess.run([sys.executable, "-c", SWALLOWS_SIGTERM, *SCRATCH, "--out", str(out), "--no-progress", "--frames", "4000"],
+    r = subprocess.run([sys.executable, "-c", SWALLOWS_SIGNAL.format(sig=sig), *SCRATCH, "--out", str(out), "--no-progress", "--frames", "4000"],
                        capture_output=True, text=True, env=ENV, cwd=ROOT, timeout=300)
-    assert r.returncode == 143 and "swallowed" in r.stderr and "terminated at frame 300" in r.stderr, (r.returncode, r.stderr)
+    assert r.returncode == code and "swallowed" in r.stderr and f"{word} at frame 300" in r.stderr, (r.returncode, r.stderr)
     assert "Traceback" not in r.stderr and not (out / "done.json").exists(), r.stderr
 
 def test_one_process_per_run_folder(baseline, tmp_path):
