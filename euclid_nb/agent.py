@@ -20,7 +20,8 @@ from .loop_agent import LoopAgent, check_mode, select_head
 from .snapshot import make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
-__all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'Agent', 'phase_at', 'finetune_agent']
+__all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'Agent', 'phase_at', 'paired_policies',
+           'finetune_agent']
 
 # %% ../nbs/09_agent.ipynb #1c8956c4
 def pretrain_policy_std(cfg: Config) -> float:
@@ -62,13 +63,15 @@ class Agent(LoopAgent):
         if mode == "pretrain" and (why := single_head_diversity(cfg)): warnings.warn(why, stacklevel=2)
         if mode == "pretrain":  # the policies' optimisation follows URLB's DDPG (noise std 0.2) and meets the diversity term at scale
             self.learner.policy_std = pretrain_policy_std(cfg)
-            if cfg.pretrain.q_scale == "running": self.learner.q_scale = RunningScale(cfg.pretrain.q_scale_tau)
+            if cfg.pretrain.q_scale == "running": self.learner.q_scale = RunningScale(cfg.pretrain.q_scale_tau, cfg.pretrain.q_scale_floor)
         # policies of finished pre-training phases (frozen copies of `model.policy`)
         self.policies = PolicyEnsemble(make_policy=lambda: copy.deepcopy(self.model.policy)).to(device)
+        self.policy_frames = []  # the environment frame at which each member of S was copied
         self.phase = 0  # current pre-training phase h (0-based); the dynamics head used when acting/fine-tuning
         self.head = 0
         self.skill = None  # current skill [skill_dim] (DIAYN/CIC), or None
         self.snapshot_policies = []  # fine-tuning: pre-training policy h for head h (`finetune_agent`)
+        self.snapshot_policy_frames = []  # fine-tuning: the pre-training frame each of them was taken at
 
     # -- what the training loop asks of an agent (`euclid_nb.loop_agent.LoopAgent`)
     @property
@@ -196,12 +199,15 @@ def phase_at(cfg: Config, frame: int) -> int:
     return min(frame // T, cfg.model.num_heads - 1)
 
 @patch
-def begin_phase(self: Agent, h: int):
+def begin_phase(self: Agent, h: int, # the phase to enter
+                frame: int | None = None, # environment frames so far (recorded with each copy made into S)
+               ):
     "Enter phase `h`: copy the live policy into the set S as `pretrain.phase_policy` says, make `h` the current head."
     start = self.cfg.pretrain.phase_policy == "start"
     while True:
         held = self.phase + 1 if start else self.phase  # |S| during phase `self.phase`
-        if len(self.policies) < held: self.policies.add(self.model.policy)  # Alg. 1: "Initialize pi^h with the weights of pi"
+        if len(self.policies) < held:  # end: the policy that explored the phase just over; start: Alg. 1's copy line
+            self.policies.add(self.model.policy); self.policy_frames.append(frame)
         elif self.phase < h: self.phase += 1
         else: break
     self.head = self.phase
@@ -216,21 +222,28 @@ def episode_phase(self: Agent, frame: int, # environment frames when the episode
 def on_episode_start(self: Agent, frame: int, # environment frames so far
                     ):
     "Pre-training: enter the phase of `frame` before its episode (`begin_phase`); nothing otherwise."
-    if self.mode == "pretrain": self.begin_phase(self.episode_phase(frame))
+    if self.mode == "pretrain": self.begin_phase(self.episode_phase(frame), frame)
 
 @patch
 def phase_policies(self: Agent) -> list[dict]:
-    "State dicts of the policies of phases 0..phase, policy h for head h (start: the copies in S; end: S, then the live one)."
+    "State dicts of the policies of phases 0..phase, policy h for head h (end: S, then the live one; start: the copies in S)."
     members = [copy.deepcopy(p.state_dict()) for p in self.policies.members]
     if self.cfg.pretrain.phase_policy == "start": return members
     return members + [copy.deepcopy(self.model.policy.state_dict())]
+
+@patch
+def phase_policy_frames(self: Agent, frames: int, # environment frames now (when the live policy is taken)
+                       ) -> list[int | None]:
+    "The frame each of `phase_policies()` was taken at (None: a copy whose frame was not recorded)."
+    if self.cfg.pretrain.phase_policy == "start": return list(self.policy_frames)
+    return list(self.policy_frames) + [int(frames)]
 
 # %% ../nbs/09_agent.ipynb #0e83ac97
 @patch
 def state_dict(self: Agent) -> dict:
     "Everything needed to resume this agent exactly."
     return {"learner": self.learner.state_dict(), "policies": self.policies.state_dict(), "phase": self.phase,
-            "head": self.head, "skill": self.skill,
+            "head": self.head, "skill": self.skill, "policy_frames": list(self.policy_frames),
             "explore": None if self.explore is None else self.explore.state_dict(),
             "explore_optim": getattr(self.explore, "optim", None) and self.explore.optim.state_dict()}
 
@@ -240,6 +253,7 @@ def load_state_dict(self: Agent, sd: dict):
     self.learner.load_state_dict(sd["learner"])
     self.policies.load_state_dict(sd["policies"], make_policy=lambda: copy.deepcopy(self.model.policy))
     self.phase, self.head, self.skill = sd["phase"], sd["head"], sd["skill"]
+    self.policy_frames = list(sd.get("policy_frames", [None] * len(self.policies)))  # checkpoints before 2026-12-24: not recorded
     if self.explore is not None and sd["explore"] is not None: self.explore.load_state_dict(sd["explore"])
     if sd.get("explore_optim"): self.explore.optim.load_state_dict(sd["explore_optim"])
 
@@ -251,7 +265,16 @@ def snapshot(self: Agent, frames: int, # pre-training frames so far
     "The pre-training snapshot of kind `euclid`: the model, the phases' policies and the intrinsic module."
     return make_snapshot("euclid", self.cfg, frames, self.obs_dim, self.action_dim, domain or self.domain,
                          num_phases=self.phase + 1, model=self.model.state_dict(), policies=self.phase_policies(),
+                         policy_frames=self.phase_policy_frames(frames),
                          explore=None if self.explore is None else self.explore.state_dict())
+
+def _frames_ok(snap: dict) -> str | None:
+    "What is wrong with a snapshot's `policy_frames` (one frame or None per policy, none past the snapshot's), or None."
+    v = snap["policy_frames"]
+    if (isinstance(v, list) and len(v) == snap["num_phases"]
+            and all(f is None or (isinstance(f, int) and not isinstance(f, bool) and 0 <= f <= snap["frames"]) for f in v)):
+        return None
+    return f"must be a list of {snap['num_phases']} frames (ints from 0 to {snap['frames']}, or null), got {v!r}"
 
 def _reference(header: dict) -> dict:
     "The modules a `euclid` snapshot's entries must fit: those of the pre-training agent its config builds."
@@ -260,6 +283,18 @@ def _reference(header: dict) -> dict:
 
 # %% ../nbs/09_agent.ipynb #dd608c0e
 REUSABLE = {"encoder": "reuse_encoder", "dynamics": "reuse_dynamics", "reward": "reuse_reward", "critic": "reuse_critic"}
+
+def paired_policies(snap: dict, # a validated `euclid` snapshot (`read_snapshot`)
+                   ) -> tuple[list[dict], list[int | None]]: # (policy h's state dict for each head h, the frame each was taken at)
+    "The policy that goes with each head and the frame it was taken at, rebuilt for snapshots written before they were recorded."
+    if "policy_frames" in snap: return list(snap["policies"]), list(snap["policy_frames"])
+    cfg = snap["config"]
+    T = cfg.pretrain.pretrain_frames // cfg.model.num_heads
+    policies = list(snap["policies"])
+    if cfg.pretrain.phase_policy == "start":  # S[h + 1] was copied as phase h ended; the live policy is in the model
+        live = {k[len("policy."):]: v for k, v in snap["model"].items() if k.startswith("policy.")}
+        policies = policies[1:] + [live]
+    return policies, [(h + 1) * T for h in range(len(policies) - 1)] + [snap["frames"]]
 
 def finetune_agent(snap: dict, # from `euclid_nb.snapshot.read_snapshot` (validated here if its config is still JSON)
                    cfg: Config, # the fine-tuning run's config (its model section must match the snapshot's)
@@ -276,10 +311,11 @@ def finetune_agent(snap: dict, # from `euclid_nb.snapshot.read_snapshot` (valida
                 if any(k.startswith(p) for p in prefixes[name]): own[k] = model_sd[k].clone()
     agent.model.load_state_dict(own)
     agent.learner.reset_target()
-    agent.snapshot_policies = [{k: v.clone() for k, v in p.items()} for p in snap["policies"]]
+    policies, agent.snapshot_policy_frames = paired_policies(snap)
+    agent.snapshot_policies = [{k: v.clone() for k, v in p.items()} for p in policies]
     if not cfg.finetune.reuse_actor:  # every head is guided by the fresh policy
         fresh = copy.deepcopy(agent.model.policy.state_dict())
-        agent.snapshot_policies = [fresh for _ in snap["policies"]]
+        agent.snapshot_policies = [fresh for _ in policies]
     if agent.explore is not None and snap["explore"] is not None: agent.explore.load_state_dict(snap["explore"])
     if agent.explore is not None and agent.skill_dim: agent.skill = agent.explore.fixed_finetune_skill().to(device)
     return agent
@@ -291,4 +327,4 @@ def use_head(self: Agent, h: int):
     self.model.policy.load_state_dict(self.snapshot_policies[h])
 
 register_kind("euclid", fields={"num_phases": 1}, entries=("model", "policies", "explore"), reference=_reference,
-              finetune=finetune_agent)
+              finetune=finetune_agent, optional={"policy_frames": _frames_ok})

@@ -94,8 +94,9 @@ class PretrainConfig:
     policy_std: float = 0.2  # the policies' Gaussian std in pre-training: acting, TD target, actor update and the KL (URLB's DDPG: 0.2, clip model.policy_noise_clip); 0: model.policy_noise
     q_scale: str = "running"  # running: the actor's Q term divided by a running (p95 - p5) spread of Q, so alpha * KL meets it at the same order; none: raw Q (the paper's Eq. 5 as printed)
     q_scale_tau: float = 0.01  # EMA rate of the running Q spread (TD-MPC2's RunningScale)
-    phase_policy: str = "start"  # start: Alg. 1, policy h is the live policy copied at the start of phase h (S holds the initial one); end: the live policy at the end of phase h
-    head_training: str = "phase"  # phase: Alg. 1, the model updates with head h during phase h; tag: every sample trains the head of the phase that collected it
+    q_scale_floor: float = 1.0  # the running Q spread is floored here (TD-MPC2: 1, Q is never scaled up); the walker study ran 1e-3, which let it fall to ~0.01 early and amplify Q ~100x
+    phase_policy: str = "end"  # end: policy h is the live policy at the end of phase h, the one that collected head h's data (App. E, "corresponded ... one by one"); start: Alg. 1's copy line read literally, the copy made at the start of phase h (S holds the initial one)
+    head_training: str = "tag"  # tag: every sample trains the head of the phase that collected it, all pre-training long (Sec. 3, Fig. 3); phase: head h learns only during phase h (Alg. 1 read literally: heads go stale)
 
 @dataclass
 class FinetuneConfig:
@@ -210,7 +211,7 @@ _UNIT = {"model": ["rho", "gamma", "tau", "per_alpha", "per_beta"], "pretrain": 
 _POSITIVE = {"model": ["grad_clip", "lr_pretrain", "lr_finetune"], "planner": ["temperature", "min_std", "max_std"],
              "explore": ["cic_temperature", "lr"], "ddpg": ["lr", "std"]}
 _NONNEG = {"model": ["reward_coef", "consistency_coef", "value_coef", "policy_noise", "policy_noise_clip"],
-           "pretrain": ["alpha", "policy_std"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
+           "pretrain": ["alpha", "policy_std", "q_scale_floor"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
 
 def _check(ok, key, msg):
     if not ok: raise ConfigError(f"{key}: {msg}")

@@ -105,8 +105,9 @@ class Disagreement(IntrinsicReward):
         return self.ensemble(torch.cat([obs, action], -1))
 
     def loss(self, batch):
-        mse = (self.predict(batch.obs, batch.action) - batch.next_obs.unsqueeze(0)).pow(2).mean((1, 2))  # [K]
-        return mse.sum(), {"disagreement_loss": mse.mean().detach()}
+        "URLB's loss: the L2 norm of each member's error (not its square), averaged over the batch, summed over members."
+        err = (self.predict(batch.obs, batch.action) - batch.next_obs.unsqueeze(0)).norm(dim=-1).mean(1)  # [K]
+        return err.sum(), {"disagreement_loss": err.mean().detach()}
 
     @torch.no_grad()
     def reward(self, batch):

@@ -187,7 +187,7 @@ class Planner:
             actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
             if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
             value = _value_or_eager(self, model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
-                                    min_std if c.terminal_noise else 0.0).view(B, M).to(dt)
+                                    c.min_std if c.terminal_noise else 0.0).view(B, M).to(dt)  # TD-MPC: the fixed min_std, not the schedule's
             value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
             elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max
             elite = actions.gather(2, idx.view(1, B, k, 1).expand(L, B, k, A))  # [L, B, k, A]

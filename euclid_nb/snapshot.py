@@ -36,6 +36,7 @@ class SnapshotKind:
     entries: tuple  # the kind's state-dict entries
     reference: Callable  # header -> {entry: the module its state dict must fit, a list of them, or None: must be None}
     finetune: Callable  # (snap, cfg, device) -> a fine-tuning agent
+    optional: dict = None  # fields a snapshot may lack (older ones do) -> check(snap) returning what is wrong, or None
 
 KINDS: dict[str, SnapshotKind] = {}
 
@@ -44,9 +45,10 @@ def register_kind(name: str, # the `kind` field
                   entries: tuple, # state-dict entries
                   reference: Callable, # header -> {entry: module | [modules] | None}; may raise `SnapshotError`
                   finetune: Callable, # (snap, cfg, device) -> a fine-tuning agent
+                  optional: dict | None = None, # fields older snapshots lack -> check(snap): what is wrong, or None
                 ):
     "Declare a snapshot kind (done by the agent module that writes it)."
-    KINDS[name] = SnapshotKind(name, dict(fields), tuple(entries), reference, finetune)
+    KINDS[name] = SnapshotKind(name, dict(fields), tuple(entries), reference, finetune, dict(optional or {}))
 
 def snapshot_kind(name: str) -> SnapshotKind:
     "The registered kind `name` (importing the agent module that declares it if need be); `SnapshotError` if unknown."
@@ -115,8 +117,9 @@ def validate_snapshot(snap: dict, # e.g. from `torch.load(path, weights_only=Tru
     try: kind = snapshot_kind(name)
     except SnapshotError as e: raise SnapshotError(f"{where}: {e}") from None
     expected = {*HEADER, *kind.fields, *kind.entries} - ({"kind"} if snap["format"] in LEGACY_FORMATS else set())
-    if set(snap) != expected:
-        raise SnapshotError(f"{where}: missing keys {sorted(expected - set(snap))}, unknown keys {sorted(set(snap) - expected)}")
+    if not expected <= set(snap) <= expected | set(kind.optional):
+        raise SnapshotError(f"{where}: missing keys {sorted(expected - set(snap))}, "
+                            f"unknown keys {sorted(set(snap) - expected - set(kind.optional))}")
     snap = {**snap, "kind": name}
     try: snap["config"] = snap["config"] if isinstance(snap["config"], Config) else from_dict(json.loads(snap["config"]))
     except Exception as e: raise SnapshotError(f"{where}: its config is invalid ({e})") from None
@@ -125,6 +128,8 @@ def validate_snapshot(snap: dict, # e.g. from `torch.load(path, weights_only=Tru
         if not isinstance(v, int) or isinstance(v, bool) or v < least:
             raise SnapshotError(f"{where}: {k} must be {'a positive int' if least == 1 else f'an int >= {least}'}, got {v!r}")
     if snap["domain"] not in DOMAINS: raise SnapshotError(f"{where}: domain must be one of {DOMAINS}, got {snap['domain']!r}")
+    for k, check in kind.optional.items():
+        if k in snap and (why := check(snap)): raise SnapshotError(f"{where}: {k} {why}")
     try: refs = kind.reference(snap)
     except SnapshotError as e: raise SnapshotError(f"{where}: {e}") from None
     for entry in kind.entries:

@@ -119,9 +119,9 @@ def _cond_steps(cond: torch.Tensor | None, H: int) -> torch.Tensor | None:
     return cond.expand(H + 1, *cond.shape)
 
 class RunningScale:
-    "Running spread of a quantity: EMA of its 95th minus 5th percentile over a batch, floored (TD-MPC2's idea, floor 1e-3 not 1)."
+    "Running spread of a quantity: EMA of its 95th minus 5th percentile over a batch, floored (TD-MPC2's RunningScale)."
     def __init__(self, tau: float = 0.01, # EMA rate
-                 floor: float = 1e-3, # smallest scale (TD-MPC2 floors at 1, which never scales a small Q up)
+                 floor: float = 1.0, # smallest scale (TD-MPC2: 1, so a small Q is never scaled up)
                 ):
         self.tau, self.floor, self.value = tau, floor, torch.ones(())
 
