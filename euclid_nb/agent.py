@@ -20,8 +20,8 @@ from .loop_agent import LoopAgent, check_mode, select_head
 from .snapshot import make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
-__all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'Agent', 'phase_at', 'paired_policies',
-           'finetune_agent']
+__all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'Agent', 'pre_tanh_penalty', 'phase_at',
+           'paired_policies', 'finetune_agent']
 
 # %% ../nbs/09_agent.ipynb #1c8956c4
 def pretrain_policy_std(cfg: Config) -> float:
@@ -137,6 +137,12 @@ def begin_episode(self: Agent):
     self.planner.reset()
 
 # %% ../nbs/09_agent.ipynb #2e18b483
+def pre_tanh_penalty(u: torch.Tensor, # the policy's pre-tanh means `[..., A]`
+                     limit: float, # |u| up to here is free (tanh(3) = 0.995)
+                    ) -> torch.Tensor: # scalar
+    "sum_i relu(|u_i| - limit)^2, averaged over states: keeps a policy out of the flat tails of its tanh."
+    return torch.relu(u.abs() - limit).pow(2).sum(-1).mean()
+
 def _intrinsic(self: Agent, batch):
     "Update the intrinsic module on the batch's first transitions; return its reward for every transition [H, B] and metrics."
     H, B = batch.action.shape[:2]
@@ -173,18 +179,21 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
         def extra(z):  # z: the detached rollout latents [H+1, B, latent]; z[0] encodes the sampled states
             z = (z[0] if pt.diversity_states == "data" else z).flatten(0, -2)
             c = None if cond is None else cond.repeat(z.shape[0] // cond.shape[0], 1)
-            mu = self.model.pi_mean(z, cond=c)
-            seen["mu"] = mu.detach()
-            if not len(self.policies): return torch.zeros((), device=z.device)
+            u = self.model.policy.pre_tanh(z, c)
+            mu = u.tanh()
+            seen["mu"], seen["u"] = mu.detach(), u.detach()
+            loss = pre_tanh_penalty(u, pt.pre_tanh_limit) if pt.pre_tanh_limit > 0 else torch.zeros((), device=z.device)
+            if not len(self.policies): return loss
             earlier = self.policies.means(z) if c is None else self.policies.means(z, c)
             seen["earlier"] = earlier  # measured at alpha = 0 too: the control of the diversity study
-            if pt.alpha <= 0: return torch.zeros((), device=z.device)
-            return diversity_loss(mu, earlier, pretrain_policy_std(self.cfg), pt.alpha, sign=pt.diversity_sign,
-                                  measure=pt.diversity_measure)
+            if pt.alpha <= 0: return loss
+            return loss + diversity_loss(mu, earlier, pretrain_policy_std(self.cfg), pt.alpha, sign=pt.diversity_sign,
+                                         measure=pt.diversity_measure)
         metrics.update(self.learner.update(batch, reward=reward, head=head, cond=cond, policy_extra_loss=extra))
         if batch.weight is not None: buffer.update_priorities(batch.index, self.learner.last_priority)
         # how the live policy sits: the share of saturated actions, the squared distance to each earlier policy's mean
         metrics["pi_saturated"] = (seen["mu"].abs() > 0.95).float().mean().item()
+        metrics["pi_pre_tanh"] = seen["u"].abs().median().item()  # tanh'(u) = 1 - tanh(u)^2: ~0.07 at 2, ~0.0002 at 5
         if "earlier" in seen:
             metrics["pi_dist_earlier"] = (seen["mu"] - seen["earlier"].float()).pow(2).sum(-1).mean().item()
         return metrics

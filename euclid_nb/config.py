@@ -10,9 +10,10 @@ from pathlib import Path
 import numpy as np
 
 # %% auto #0
-__all__ = ['METHODS', 'EXPLORE_METHODS', 'PROFILES', 'METHOD_DEFAULTS', 'EnvConfig', 'ModelConfig', 'PlannerConfig',
-           'TrainConfig', 'PretrainConfig', 'FinetuneConfig', 'ExploreConfig', 'DDPGConfig', 'Config', 'ConfigError',
-           'validate', 'override', 'from_dict', 'load_config', 'make_config', 'resolve_device', 'set_seed']
+__all__ = ['METHODS', 'EXPLORE_METHODS', 'PROFILES', 'ABSENT_BEFORE', 'METHOD_DEFAULTS', 'EnvConfig', 'ModelConfig',
+           'PlannerConfig', 'TrainConfig', 'PretrainConfig', 'FinetuneConfig', 'ExploreConfig', 'DDPGConfig', 'Config',
+           'ConfigError', 'validate', 'override', 'from_dict', 'load_config', 'make_config', 'resolve_device',
+           'set_seed']
 
 # %% ../nbs/00_config.ipynb #8063b33e
 @dataclass
@@ -87,13 +88,14 @@ class PretrainConfig:
     pretrain_frames: int = 2_000_000
     snapshot_frames: tuple = (100_000, 500_000, 1_000_000, 2_000_000)
     seed_frames: int = 0  # EUCLID Table 5: 0 seed steps in PT
-    alpha: float = 0.1  # diversity strength
+    alpha: float = 1.0  # diversity strength (the paper's 0.1 is for its KL: `diversity_measure=kl alpha=0.1`; nbs/31 chose 1 for the Hellinger measure)
     diversity_sign: int = 1  # +1: push policy h away from the earlier policies (the paper's stated intent); -1: the equation as printed
     diversity_states: str = "data"  # data: Eq. 5's s ~ D, the batch's B sampled states; rollout: all H+1 rollout latents of the batch
-    diversity_measure: str = "kl"  # kl: Eq. 5; hellinger: the mean squared Hellinger distance, bounded in [0, 1] (issue 10's open question)
+    diversity_measure: str = "hellinger"  # hellinger: the mean squared Hellinger distance, bounded in [0, 1], no gain from parting further once apart (nbs/31); kl: Eq. 5, unbounded, drives the policies into the corners of the action box
     policy_std: float = 0.2  # the policies' Gaussian std in pre-training: acting, TD target, actor update and the KL (URLB's DDPG: 0.2, clip model.policy_noise_clip); 0: model.policy_noise
     q_scale: str = "running"  # running: the actor's Q term divided by a running (p95 - p5) spread of Q, so alpha * KL meets it at the same order; none: raw Q (the paper's Eq. 5 as printed)
     q_scale_tau: float = 0.01  # EMA rate of the running Q spread (TD-MPC2's RunningScale)
+    pre_tanh_limit: float = 3.0  # >0: the actor loss adds sum_i relu(|u_i| - limit)^2 over the pre-tanh mean u, so an exported policy stays trainable (tanh(3) = 0.995); 0: off
     q_scale_floor: float = 1.0  # the running Q spread is floored here (TD-MPC2: 1, Q is never scaled up); the walker study ran 1e-3, which let it fall to ~0.01 early and amplify Q ~100x
     phase_policy: str = "end"  # end: policy h is the live policy at the end of phase h, the one that collected head h's data (App. E, "corresponded ... one by one"); start: Alg. 1's copy line read literally, the copy made at the start of phase h (S holds the initial one)
     head_training: str = "tag"  # tag: every sample trains the head of the phase that collected it, all pre-training long (Sec. 3, Fig. 3); phase: head h learns only during phase h (Alg. 1 read literally: heads go stale)
@@ -115,6 +117,7 @@ class ExploreConfig:
     "Intrinsic rewards (EUCLID Table 4, URLB, CIC)."
     method: str = "disagreement"  # disagreement | apt | diayn | random | cic
     ensemble_size: int = 5  # Disagreement
+    disagreement_loss: str = "l2"  # l2: URLB's, the L2 norm of each member's error; mse: its square (the walker study's runs)
     forward_dim: int = 1024  # Disagreement forward-net width
     apt_k: int = 12
     apt_knn_rms: bool = False  # divide APT's kNN distances by their running mean (URLB's icm_apt.yaml: false; CIC's: true); EUCLID's formula has none
@@ -211,7 +214,7 @@ _UNIT = {"model": ["rho", "gamma", "tau", "per_alpha", "per_beta"], "pretrain": 
 _POSITIVE = {"model": ["grad_clip", "lr_pretrain", "lr_finetune"], "planner": ["temperature", "min_std", "max_std"],
              "explore": ["cic_temperature", "lr"], "ddpg": ["lr", "std"]}
 _NONNEG = {"model": ["reward_coef", "consistency_coef", "value_coef", "policy_noise", "policy_noise_clip"],
-           "pretrain": ["alpha", "policy_std", "q_scale_floor"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
+           "pretrain": ["alpha", "policy_std", "q_scale_floor", "pre_tanh_limit"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
 
 def _check(ok, key, msg):
     if not ok: raise ConfigError(f"{key}: {msg}")
@@ -252,8 +255,8 @@ def validate(cfg: Config) -> Config:
                        ("skill_resampling", cfg.finetune.skill_resampling, ("auto", "resample", "fixed")),
                        ("seed_actions", cfg.finetune.seed_actions, ("agent", "random")),
                        ("apt_reward_state", cfg.ddpg.apt_reward_state, ("obs", "next_obs")),
-                       ("cic_nce", cfg.explore.cic_nce, ("cic", "softmax")), ("cic_knn_rms", cfg.explore.cic_knn_rms, ("var", "mean"))):
-        sec = ("finetune" if key in ("skill_resampling", "seed_actions") else "explore" if key.startswith("cic_")
+                       ("cic_nce", cfg.explore.cic_nce, ("cic", "softmax")), ("disagreement_loss", cfg.explore.disagreement_loss, ("l2", "mse")), ("cic_knn_rms", cfg.explore.cic_knn_rms, ("var", "mean"))):
+        sec = ("finetune" if key in ("skill_resampling", "seed_actions") else "explore" if key.startswith("cic_") or key == "disagreement_loss"
                else "ddpg" if key == "apt_reward_state" else "pretrain")
         _check(v in ok, f"{sec}.{key}", f"must be one of {ok}, got {v!r}")
     _check(cfg.pretrain.diversity_sign in (1, -1), "pretrain.diversity_sign", f"must be +1 or -1, got {cfg.pretrain.diversity_sign!r}")
@@ -348,9 +351,18 @@ def override(cfg: Config, *assignments: str, **kw) -> Config:
 _RENAMED = {("planner", "horizon_schedule_frames"): "horizon_schedule_steps",  # frames -> agent steps (issue 10)
             ("planner", "std_schedule_frames"): "std_schedule_steps"}
 
+ABSENT_BEFORE = {  # keys added after runs were made with the behaviour they now switch: what a config without them ran
+    ("pretrain", "phase_policy"): "end", ("pretrain", "head_training"): "tag",  # before 2026-12-13 (27cad9f)
+    ("pretrain", "diversity_measure"): "kl",  # before the Hellinger measure (issue 10)
+    ("pretrain", "q_scale_floor"): 1e-3, ("pretrain", "pre_tanh_limit"): 0.0,  # before 2026-12-24
+    ("explore", "disagreement_loss"): "mse",  # before 2026-12-24
+}
+
 def _migrate(d: dict) -> dict:
-    "Older run configs: renamed keys that were off (0) are dropped; one that was on cannot be converted and is refused."
+    "Older run configs: a key added later reads as the behaviour they ran (`ABSENT_BEFORE`); renamed keys that were off (0) are dropped, one that was on is refused."
     d = {k: dict(v) if isinstance(v, dict) else v for k, v in d.items()}
+    for (sec, key), ran in ABSENT_BEFORE.items():
+        if isinstance(d.get(sec), dict) and d[sec] and key not in d[sec]: d[sec][key] = ran
     for (sec, old), new in _RENAMED.items():
         if old in d.get(sec, {}):
             if d[sec].pop(old): raise ConfigError(f"{sec}.{old} was renamed {sec}.{new} (counted in agent steps, not frames): "

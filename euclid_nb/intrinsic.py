@@ -105,8 +105,9 @@ class Disagreement(IntrinsicReward):
         return self.ensemble(torch.cat([obs, action], -1))
 
     def loss(self, batch):
-        "URLB's loss: the L2 norm of each member's error (not its square), averaged over the batch, summed over members."
-        err = (self.predict(batch.obs, batch.action) - batch.next_obs.unsqueeze(0)).norm(dim=-1).mean(1)  # [K]
+        "URLB's loss (`explore.disagreement_loss=l2`): the L2 norm of each member's error, averaged over the batch, summed over members."
+        diff = self.predict(batch.obs, batch.action) - batch.next_obs.unsqueeze(0)  # [K, B, D]
+        err = diff.norm(dim=-1).mean(1) if self.cfg.disagreement_loss == "l2" else diff.pow(2).mean((1, 2))  # [K]
         return err.sum(), {"disagreement_loss": err.mean().detach()}
 
     @torch.no_grad()

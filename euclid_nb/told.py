@@ -34,9 +34,13 @@ class Policy(nn.Module):
         self.cond_dim = cond_dim
         self.net = mlp(latent_dim + cond_dim, hidden, action_dim)
 
+    def pre_tanh(self, z: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        "mu(cat(z, cond)) before the tanh, `[*, action]`: how far into saturation the policy is."
+        return self.net(_cat_cond(z, cond, self.cond_dim))
+
     def forward(self, z: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         "The mean action tanh(mu), `[*, action]`."
-        return torch.tanh(self.net(_cat_cond(z, cond, self.cond_dim)))
+        return torch.tanh(self.pre_tanh(z, cond))
 
 # %% ../nbs/05_told.ipynb #8962c3b9
 class TOLD(nn.Module):
