@@ -67,12 +67,15 @@ def test_bad_input_is_a_clear_error(tmp_path, args, msg):
     assert r.returncode == 2 and msg in r.stderr and "Traceback" not in r.stderr, r.stderr
 
 def test_one_head_with_diversity_warns_in_one_plain_line(tmp_path):
-    "H = 1 with alpha > 0 (the literal Alg. 1) runs, with one `euclid: warning:` line naming the w/o-MCL setting."
+    "H = 1 with alpha > 0 under the literal Alg. 1 (phase_policy=start) runs, with one `euclid: warning:` line naming the w/o-MCL setting."
     r = euclid("pretrain", "--domain", "walker", "--profile", "smoke", "--frames", "200", "--out", str(tmp_path / "pt"),
-               "--set", "model.num_heads=1")
+               "--set", "model.num_heads=1", "--set", "pretrain.phase_policy=start")
     warned = [l for l in r.stderr.splitlines() if "warning" in l.lower()]
     assert warned == [l for l in warned if l.startswith("euclid: warning: model.num_heads=1")] and len(warned) == 1, r.stderr
     assert "pretrain.alpha=0" in warned[0] and "UserWarning" not in r.stderr
     r = euclid("pretrain", "--domain", "walker", "--profile", "smoke", "--frames", "200", "--out", str(tmp_path / "nomcl"),
-               "--set", "model.num_heads=1", "--set", "pretrain.alpha=0")
+               "--set", "model.num_heads=1", "--set", "pretrain.alpha=0", "--set", "pretrain.phase_policy=start")
+    assert "warning" not in r.stderr.lower(), r.stderr
+    r = euclid("pretrain", "--domain", "walker", "--profile", "smoke", "--frames", "200", "--out", str(tmp_path / "end"),
+               "--set", "model.num_heads=1")  # the default pairing: S is empty in the one phase, alpha does nothing
     assert "warning" not in r.stderr.lower(), r.stderr

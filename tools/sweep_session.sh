@@ -3,9 +3,10 @@
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 [WORKERS [SWEEP OPTIONS...]]
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 2 --stage 1   # only stage 1's runs (--only GLOBS too)
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 2 --grace 10m # a run ending by 18:30 finishes (nothing starts after 18:20)
-# - The code the runs import, and the manifest, are a git worktree of HEAD in /tmp/sweep_code/EXPERIMENT (edits and
+# - The code the runs import, and the manifest, are a git worktree of HEAD in /tmp/sweep_code/EXPERIMENT-HHMMSS (edits and
 #   exports made in this checkout during the session do not reach runs started later); results still go to this
-#   checkout's results/. Two experiments' sessions can run at once, each pinned to its own core:
+#   checkout's results/. Two sessions can run at once (of two experiments, or of one with --only picking other runs),
+#   each pinned to its own core:
 #     taskset -c 0 bash tools/sweep_session.sh experiments/a.toml 18:20 1 & taskset -c 1 bash tools/sweep_session.sh experiments/b.toml 18:20 1
 #   (a sweep counts the cores it may use, so each gets one thread a run).
 # - The sweep (`euclid sweep --root results --deadline WHEN --fill-idle`) starts only runs expected to end before WHEN and
@@ -15,7 +16,7 @@
 #   these files (a fresh clone drops it).
 # - tools/commit_runs.sh commits each finished run with its log as it finishes; when the sweep ends, the loop stops, a last
 #   pass commits what finished, and tools/tidy_runs.sh removes the folders and logs of starts that kept nothing.
-# Both go on in the background with nohup; their logs are in /tmp/sweep_session/EXPERIMENT/. Stop: kill the PIDs it prints.
+# Both go on in the background with nohup; their logs are in /tmp/sweep_session/EXPERIMENT-HHMMSS/. Stop: kill the PIDs it prints.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 manifest=${1:?usage: sweep_session.sh MANIFEST DEADLINE [WORKERS]}
@@ -25,11 +26,10 @@ shift $(( $# < 3 ? $# : 3 ))  # what is left goes to euclid sweep as it is (--st
 [ -f "$manifest" ] || { echo "sweep_session: no manifest $manifest" >&2; exit 2; }
 [ -x .venv/bin/python ] || { echo "sweep_session: no .venv; run bash tools/setup.sh first" >&2; exit 2; }
 exp=$(.venv/bin/python -c "import sys, tomllib; print(tomllib.load(open(sys.argv[1], 'rb'))['id'])" "$manifest")
-here=$(pwd); code=/tmp/sweep_code/$exp; logs=/tmp/sweep_session/$exp
+here=$(pwd); stamp=$(date +%H%M%S); code=/tmp/sweep_code/$exp-$stamp; logs=/tmp/sweep_session/$exp-$stamp
 mkdir -p "$logs" "results/$exp" "$(dirname "$code")"
 # check the arguments the way the sweep will before anything starts (bad input: one line, exit 2)
 .venv/bin/python -m euclid_nb.cli sweep "$manifest" --root results --deadline "$deadline" --fill-idle "$@" --dry-run > /dev/null
-git worktree remove --force "$code" 2>/dev/null || rm -rf "$code"
 git worktree prune
 git worktree add -q --detach "$code" HEAD
 echo "sweep_session: code at $(git -C "$code" log --oneline -1)"
