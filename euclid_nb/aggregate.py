@@ -26,9 +26,8 @@ def returns_at(df: pd.DataFrame, # evaluations, from `results.load_runs`
                frame: int | None = None, # the evaluation frame to read (default: each run's last evaluation)
               ) -> pd.DataFrame:
     "One row per run: its evaluation return at `frame` (a run without that evaluation is left out) and its identity."
-    d = df.sort_values("frame")
-    if frame is not None: d = d[d.frame == frame]
-    return d.groupby(_RUN_KEYS).agg(frame=("frame", "last"), episode_return=("episode_return", "last")).reset_index()
+    from euclid_nb.results import last_evaluations  # the store's one rule: read at the frame measured, a NaN never replaced
+    return last_evaluations(df, _RUN_KEYS, frame)[[*_RUN_KEYS, "frame", "episode_return"]]
 
 # %% ../nbs/12b_aggregate.ipynb #5b4aa165
 def score_matrices(per_run: pd.DataFrame, # one row per run with label, task, seed, episode_return (`returns_at`)

@@ -5,15 +5,15 @@ their budgets, normalized scores, and the plots that `figures/` is rendered from
 
 # %% ../nbs/12_results.ipynb #123480ee
 from __future__ import annotations
-import json, os
+import json, os, warnings
 from pathlib import Path
 import numpy as np
 import pandas as pd
 
 # %% auto #0
-__all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'summarize', 'expert_normalized', 'bootstrap_ci', 'welch_df',
-           'compare', 'seeds_to_decide', 'welch_p', 'holm', 'parity_verdict', 'paired_runs', 'task_order',
-           'plot_curves', 'final_returns', 'plot_final', 'figure_path']
+__all__ = ['run_label', 'superseded', 'find_runs', 'load_runs', 'last_evaluations', 'summarize', 'expert_normalized',
+           'bootstrap_ci', 'welch_df', 'compare', 'seeds_to_decide', 'welch_p', 'holm', 'parity_verdict', 'paired_runs',
+           'task_order', 'plot_curves', 'final_returns', 'plot_final', 'figure_path']
 
 # %% ../nbs/12_results.ipynb #f9d5c95e
 def run_label(cfg: dict) -> str:
@@ -58,6 +58,11 @@ def _row(cfg_file: Path) -> dict | None:
             "explore": (cfg.get("explore") or {}).get("method", ""), "train_frames": (cfg.get("train") or {}).get("train_frames"),
             "pretrain_frames": pt, "config": cfg}
 
+def _unreadable(cfg_file: Path) -> bool:
+    "Is `cfg_file` a config.json that cannot be read as JSON (not merely some other program's JSON)?"
+    try: json.loads(cfg_file.read_text()); return False
+    except (OSError, ValueError): return True
+
 def _matches(value, want) -> bool:
     return value in want if isinstance(want, (list, tuple, set, frozenset, range)) else value == want
 
@@ -74,7 +79,10 @@ def find_runs(root="results", # a folder of run folders (searched recursively)
               **where, # column=value or "section.key"=value: only runs with these values (a list: any of them)
              ) -> pd.DataFrame:
     "One row per run folder under `root` (its `config.json`): experiment, identity, budget, label and the config itself."
-    rows = [r for f in sorted(Path(root).rglob("config.json")) if (r := _row(f))]
+    rows = []
+    for f in sorted(Path(root).rglob("config.json")):
+        if (r := _row(f)): rows.append(r)
+        elif _unreadable(f): warnings.warn(f"{f.parent}: config.json is unreadable: left out", stacklevel=2)  # else a run would vanish unsaid
     df = pd.DataFrame(rows, columns=["run", "experiment", *_COLUMNS, "config"])
     bad = [k for k in where if "." not in k and k not in _COLUMNS]
     if bad: raise ValueError(f"find_runs: unknown column(s) {bad}; select by {', '.join(_COLUMNS)} or a dotted config key such as 'train.precision'")
@@ -102,13 +110,39 @@ def load_runs(root="results", # a folder of run folders (searched recursively)
     "One row per evaluation of every run under `root` (those of `experiment` with the `where` values), with the run's identity and budget."
     rows = []
     for r in find_runs(root, experiment, **where).itertuples(index=False):
-        ev = Path(r.run) / "eval.csv"
-        if not ev.exists() or ev.stat().st_size == 0: continue
-        df = pd.read_csv(ev)
-        if df.empty: continue
+        if r.mode in ("pretrain", "zero_shot"): continue  # no evaluations by design
+        df, why = _read_evals(Path(r.run))
+        if why: warnings.warn(f"{r.run}: {why}", stacklevel=2)
+        if df is None: continue
         for k in ["run", *_COLUMNS, "experiment"]: df[k] = getattr(r, k)
         rows.append(df)
     return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
+
+def _read_evals(run: Path) -> tuple[pd.DataFrame | None, str]:
+    "A run's eval.csv and what is wrong with it ('' if nothing): missing, empty, unreadable, or shorter than its done.json."
+    ev = run / "eval.csv"
+    if not ev.exists(): return None, "no eval.csv: left out" + ("" if (run / "done.json").exists() else " (not finished)")
+    try: df = pd.read_csv(ev)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError, OSError) as e:
+        return None, f"eval.csv is unreadable ({type(e).__name__}): left out"
+    if df.empty or not {"frame", "episode_return"} <= set(df.columns): return None, "eval.csv has no evaluations: left out"
+    try: done = int(json.loads((run / "done.json").read_text())["frames"])
+    except (OSError, ValueError, KeyError, TypeError): done = None
+    if done is not None and df.frame.max() < done:
+        return df, f"finished at frame {done} (done.json) but eval.csv ends at frame {df.frame.max()}: a truncated log, read as it is"
+    return df, ""
+
+def last_evaluations(df: pd.DataFrame, # evaluations, from `load_runs`
+                     keys: list, # the columns that identify a run
+                     frame: int | None = None, # read the evaluation at this frame (default: each run's last)
+                    ) -> pd.DataFrame:
+    "Each run's evaluation at `frame` (default its last), at the frame it was measured: a return that is not a number is never replaced by an earlier one; such runs are named in a warning and left out."
+    d = df.sort_values("frame", kind="stable")
+    if frame is not None: d = d[d.frame == frame]
+    last = d.groupby(keys, dropna=False, sort=True).tail(1)
+    bad = last[last.episode_return.isna()]
+    for r in bad.itertuples(): warnings.warn(f"{getattr(r, 'run', r)}: its evaluation at frame {r.frame} is not a number: left out", stacklevel=2)
+    return last[last.episode_return.notna()].sort_values(keys, kind="stable").reset_index(drop=True)
 
 def _snapshot_frames(snapshot: str) -> int:
     "Pre-training frames of a snapshot path `.../snapshot_<frames>.pt`."
@@ -118,8 +152,9 @@ def _snapshot_frames(snapshot: str) -> int:
 # %% ../nbs/12_results.ipynb #41dd27ba
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
     "Per (label, task, budget): runs, frames reached, mean ± std over runs of the final and the best evaluation return."
-    per_run = df.sort_values("frame").groupby(["label", "task", "run", "seed", "profile", "pretrain_frames", "train_frames"]).agg(
-        final=("episode_return", "last"), best=("episode_return", "max"), frames=("frame", "max")).reset_index()
+    keys = ["label", "task", "run", "seed", "profile", "pretrain_frames", "train_frames"]
+    best = df.groupby(keys, dropna=False).agg(best=("episode_return", "max"), frames=("frame", "max")).reset_index()
+    per_run = last_evaluations(df, keys).rename(columns={"episode_return": "final"})[[*keys, "final"]].merge(best, on=keys)
     g = per_run.groupby(["label", "task", "profile", "pretrain_frames", "train_frames"])  # one row per method and budget
     out = g.agg(seeds=("seed", "count"), frames=("frames", "max"), final_mean=("final", "mean"),
                 final_std=("final", "std"), best_mean=("best", "mean"), best_std=("best", "std")).reset_index()
@@ -300,9 +335,9 @@ def plot_curves(df: pd.DataFrame, # from `load_runs`
 
 # %% ../nbs/12_results.ipynb #6aff2702
 def final_returns(df: pd.DataFrame) -> pd.DataFrame:
-    "One row per run: its last evaluation (frame and return) and identity."
+    "One row per run: its last evaluation (frame and return, as measured: `last_evaluations`) and identity."
     keys = ["run", "label", "task", "seed", "profile", "pretrain_frames", "train_frames"]
-    return df.sort_values("frame").groupby(keys).agg(frame=("frame", "last"), final=("episode_return", "last")).reset_index()
+    return last_evaluations(df, keys)[[*keys, "frame", "episode_return"]].rename(columns={"episode_return": "final"})
 
 def plot_final(df: pd.DataFrame, # from `load_runs`
                by: str = "label", # the column that names the variants (x axis)
