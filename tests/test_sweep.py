@@ -38,6 +38,18 @@ def test_smoke_manifest_runs_then_skips(tmp_path):
     assert code == 0 and "2 runs (1 of them only as the pre-trainings the selected ones start from): 0 done, 2 finished before" in part, part
     code, dry, _ = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--dry-run"])
     assert code == 0 and dry.count("# finished: OMP_NUM_THREADS=1 euclid ") == 3, dry
+    # the manifest changed after the runs finished (a group's settings and budget): the sweep says which runs differ
+    # and how, reuses none of them as if it were the run now declared, deletes nothing, and exits 2 (issue 43)
+    changed = tmp_path / "smoke.toml"
+    changed.write_text(SMOKE.read_text().replace('task = "walker_stand"\n\n[[runs]]\ncommand = "pretrain"',
+                                                 'task = "walker_stand"\nframes = 800\nset = ["planner.iterations=1"]\n\n[[runs]]\ncommand = "pretrain"', 1))
+    assert changed.read_text() != SMOKE.read_text()
+    code, out, err = _main(["sweep", str(changed), "--root", str(tmp_path)])
+    assert code == 2 and "differs tdmpc_walker_stand_s0" in out, out + err
+    assert "planner.iterations: folder 2, manifest 1" in out and "train.train_frames: folder 400, manifest 800" in out, out
+    assert "skip   pretrain_walker_disagreement_s0" in out and "start" not in out, out
+    assert "neither reuses nor deletes" in err and "Traceback" not in err, err
+    assert before == {n: (exp / n / "train.csv").read_text() for n in RUNS}
 
 
 def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
