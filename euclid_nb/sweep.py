@@ -355,7 +355,7 @@ class _Pool:
     def reprice(self):
         "With a deadline: read the rates again, now with the run just finished, and price the waiting runs anew."
         if self.deadline is None or self.root is None: return
-        self.rates, self.need, self.to_ckpt = rates(self.root, started=True, here=self.here), {}, {}
+        self.rates, self.need, self.to_ckpt = _rates(self.root, self.threads, self.here), {}, {}
 
     def runnable_here(self, r: Run) -> bool:
         "False (held, and never a head start) for a run that asks for bf16 where bf16 is emulated: there it runs many times slower than fp32."
@@ -557,6 +557,60 @@ class _Pool:
             raise RunInterrupted(f"sweep {self.m.id} {'terminated' if term else 'interrupted'}; rerun the same sweep to resume",
                                  code=143 if term else 130) from None
 
+# %% ../nbs/17_sweep.ipynb #752155e0
+def _get(d: dict, key: str, absent=None):
+    "`d`'s value at a dotted key (`train.train_frames`), or `absent`."
+    for k in key.split("."):
+        if not isinstance(d, dict) or k not in d: return absent
+        d = d[k]
+    return d
+
+def _expected(run: Run) -> dict:
+    "The values a folder of `run` must hold, by dotted config key: what the manifest declares, as the CLI would write it."
+    from euclid_nb.cli import build_config
+    from euclid_nb.config import METHOD_DEFAULTS
+    from euclid_nb.envs import TASKS, domain_of
+    v = run.spec; cmd = v["command"]
+    keys = ["method", "seed", "profile"] + [k.split("=", 1)[0].strip() for k in v["set"]]
+    if cmd in ("train", "pretrain"):
+        args = SimpleNamespace(**{"task": None, "explore": None, "domain": None, "frames": None, **v,
+                                  "variant": v.get("variant") or None, "overrides": v["set"]})
+        cfg = build_config(args)[0]
+        keys += ["task", "train.train_frames"] if cmd == "train" else ["domain", "explore.method", "pretrain.pretrain_frames"]
+        if cmd == "train":  # what the variant (or its absence) sets
+            keys += [*METHOD_DEFAULTS.get(v["agent"], {}), *METHOD_DEFAULTS.get(f"{v['agent']}/{v['variant']}", {})]
+    else:  # the architecture is the snapshot's: the identity, the budget and the overrides are the manifest's
+        tasks = v.get("tasks") or [t for t in TASKS if domain_of(t) == v["domain"]]
+        frames = [f"train.train_frames={v['frames']}"] if v.get("frames") else []
+        cfg = make_config(v["profile"], *v["set"], *frames, method=v["agent"], task=v.get("task") or tasks[0], seed=v["seed"])
+        keys += ["task"] + (["train.train_frames"] if cmd == "finetune" else [])
+    d = json.loads(json.dumps(cfg.to_dict()))
+    exp = {k: _get(d, k) for k in dict.fromkeys(keys)}
+    exp["mode"] = _MODE[cmd]
+    if cmd in ("finetune", "zero-shot"):
+        exp["explore.method"] = v["explore"]; exp["snapshot"] = run.argv[run.argv.index("--snapshot") + 1]
+    if cmd == "zero-shot": exp["tasks"], exp["episodes"] = tasks, v["episodes"]
+    return exp
+
+def _same_file(ref: str, want: str, out: Path, root: Path) -> bool:
+    "The snapshot `ref` recorded by the run in `out` (relative to it, or absolute) is `want`, a path below `root`."
+    p = Path(ref)
+    if (p if p.is_absolute() else out / p).resolve() == Path(want).resolve(): return True
+    rel = Path(want).resolve().relative_to(root.resolve()).as_posix() if Path(want).resolve().is_relative_to(root.resolve()) else None
+    return p.is_absolute() and rel is not None and p.as_posix().endswith("/" + rel)  # a checkout elsewhere: the same path below root
+
+def _compare(old: dict, run: Run, root: Path) -> tuple[list, list]:
+    "(differences as 'key: folder X, manifest Y', keys the folder does not record) of a folder's config against `run`."
+    diffs, unrecorded = [], []
+    for k, want in _expected(run).items():
+        have = _get(old, k, absent=_ABSENT)
+        if have is _ABSENT: unrecorded.append(k); continue
+        same = _same_file(have, want, run.out, root) if k == "snapshot" else have == want
+        if not same: diffs.append(f"{k}: folder {have!r}, manifest {want!r}")
+    return diffs, unrecorded
+
+_ABSENT = object()
+
 # %% ../nbs/17_sweep.ipynb #f60925fc
 def parse_duration(s: str, # a number and its unit: 90s, 10m, 1.5h (a leading + is allowed)
                   ) -> float | None:
@@ -616,15 +670,23 @@ def sweep(manifest, # path of a TOML manifest
     pool = _Pool(m, workers, retries, t); pool.fill_idle, pool.grace_s = fill_idle, grace_s
     return _run_all(pool, root, until)
 
+def _rates(root, threads: int, here):
+    "The rates a deadline prices with: the finished runs made with `threads` threads a run, or, if there are none, those of any thread count."
+    r = rates(root, threads=threads, started=True, here=here)
+    if r.finished.astype(bool).any(): r.attrs["threads"] = f"{threads} thread{'s' * (threads != 1)} a run, as this sweep's"; return r
+    r = rates(root, threads=None, started=True, here=here)
+    r.attrs["threads"] = f"none made with {threads} thread{'s' * (threads != 1)} a run as this sweep's: those of any thread count"
+    return r
+
 def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     "Skip `pool`'s finished runs, run the others (those that fit before `deadline`), end with the summary; `RunError` (exit 1) if one failed."
     m, t = pool.m, pool.threads
     pool.say(f"{len(m.runs)} runs, {pool.workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
     if deadline is not None:
         pool.deadline, pool.root, pool.here = deadline, root, this_machine() if pool.prices_here else None
-        pool.rates = rates(root, started=True, here=pool.here)
+        pool.rates = _rates(root, t, pool.here)
         pool.say(f"deadline {time.strftime('%Y-%m-%d %H:%M', time.localtime(deadline))}: starting only runs that end before it, "
-                 f"priced at the rates of {pool.rates.finished.sum()} finished runs under {root}"
+                 f"priced at the rates of {pool.rates.finished.sum()} finished runs under {root} ({pool.rates.attrs['threads']})"
                  + (f" ({pool.rates.here.sum()} made on this machine, {pool.here})" if pool.here else "")
                  + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, which price only a kind with no finished run)" if not pool.rates.finished.all() else "")
                  + (f"; a run that its own rate says ends within {_duration(pool.grace_s)} after it goes on to its end" if pool.grace_s else ""))
@@ -646,6 +708,9 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     bad = [r for r in m.runs if pool.status[r.name] in ("failed", "blocked")]
     for r in bad: pool.say(f"  {pool.status[r.name]} {r.name}: {pool.why[r.name]} (log {r.out}.log)")
     stale = [r.name for r in m.runs if pool.status[r.name] == "differs"]
+    if deadline is not None and not sum(pool.tries.values()) and any(pool.status[r.name] == "left" for r in m.runs):
+        raise RunError(f"sweep {m.id}: held every run it could start (none is priced to end, or to reach a checkpoint, before "
+                       f"{time.strftime('%H:%M', time.localtime(deadline))}); nothing ran: give a later --deadline", code=1)
     if stale: raise RunError(f"sweep {m.id}: {len(stale)} finished run(s) differ from what the manifest declares now ({', '.join(stale[:4])}"
                              f"{' ...' if len(stale) > 4 else ''}); the sweep neither reuses nor deletes them: give the changed group "
                              "a new name (its own folders), or move the old folders away to rerun them", code=2)
@@ -653,59 +718,6 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     return pool.status
 
 # %% ../nbs/17_sweep.ipynb #7306c262
-def _get(d: dict, key: str, absent=None):
-    "`d`'s value at a dotted key (`train.train_frames`), or `absent`."
-    for k in key.split("."):
-        if not isinstance(d, dict) or k not in d: return absent
-        d = d[k]
-    return d
-
-def _expected(run: Run) -> dict:
-    "The values a folder of `run` must hold, by dotted config key: what the manifest declares, as the CLI would write it."
-    from euclid_nb.cli import build_config
-    from euclid_nb.config import METHOD_DEFAULTS
-    from euclid_nb.envs import TASKS, domain_of
-    v = run.spec; cmd = v["command"]
-    keys = ["method", "seed", "profile"] + [k.split("=", 1)[0].strip() for k in v["set"]]
-    if cmd in ("train", "pretrain"):
-        args = SimpleNamespace(**{"task": None, "explore": None, "domain": None, "frames": None, **v,
-                                  "variant": v.get("variant") or None, "overrides": v["set"]})
-        cfg = build_config(args)[0]
-        keys += ["task", "train.train_frames"] if cmd == "train" else ["domain", "explore.method", "pretrain.pretrain_frames"]
-        if cmd == "train":  # what the variant (or its absence) sets
-            keys += [*METHOD_DEFAULTS.get(v["agent"], {}), *METHOD_DEFAULTS.get(f"{v['agent']}/{v['variant']}", {})]
-    else:  # the architecture is the snapshot's: the identity, the budget and the overrides are the manifest's
-        tasks = v.get("tasks") or [t for t in TASKS if domain_of(t) == v["domain"]]
-        frames = [f"train.train_frames={v['frames']}"] if v.get("frames") else []
-        cfg = make_config(v["profile"], *v["set"], *frames, method=v["agent"], task=v.get("task") or tasks[0], seed=v["seed"])
-        keys += ["task"] + (["train.train_frames"] if cmd == "finetune" else [])
-    d = json.loads(json.dumps(cfg.to_dict()))
-    exp = {k: _get(d, k) for k in dict.fromkeys(keys)}
-    exp["mode"] = _MODE[cmd]
-    if cmd in ("finetune", "zero-shot"):
-        exp["explore.method"] = v["explore"]; exp["snapshot"] = run.argv[run.argv.index("--snapshot") + 1]
-    if cmd == "zero-shot": exp["tasks"], exp["episodes"] = tasks, v["episodes"]
-    return exp
-
-def _same_file(ref: str, want: str, out: Path, root: Path) -> bool:
-    "The snapshot `ref` recorded by the run in `out` (relative to it, or absolute) is `want`, a path below `root`."
-    p = Path(ref)
-    if (p if p.is_absolute() else out / p).resolve() == Path(want).resolve(): return True
-    rel = Path(want).resolve().relative_to(root.resolve()).as_posix() if Path(want).resolve().is_relative_to(root.resolve()) else None
-    return p.is_absolute() and rel is not None and p.as_posix().endswith("/" + rel)  # a checkout elsewhere: the same path below root
-
-def _compare(old: dict, run: Run, root: Path) -> tuple[list, list]:
-    "(differences as 'key: folder X, manifest Y', keys the folder does not record) of a folder's config against `run`."
-    diffs, unrecorded = [], []
-    for k, want in _expected(run).items():
-        have = _get(old, k, absent=_ABSENT)
-        if have is _ABSENT: unrecorded.append(k); continue
-        same = _same_file(have, want, run.out, root) if k == "snapshot" else have == want
-        if not same: diffs.append(f"{k}: folder {have!r}, manifest {want!r}")
-    return diffs, unrecorded
-
-_ABSENT = object()
-
 def _stamp(f: Path, old: dict, exp: str):
     "Rewrite config.json `f` with `experiment` where a new run's config has it (after the keys before it in `Config`)."
     from dataclasses import fields
