@@ -31,7 +31,7 @@ class ModelConfig:
     mlp_dim: int = 1024  # hidden width of dynamics, reward, Q and policy (TD-MPC: 512)
     num_heads: int = 4  # H prediction heads; 1, with pretrain.alpha=0 (no other head's policy to differ from), is "EUCLID w/o MCL"
     shared_backbone: bool = True  # False: H fully separate dynamics models (RQ4(b))
-    shared_layers: int = 2  # hidden layers of the dynamics MLP in the shared backbone (0-2); the heads hold the rest
+    shared_layers: int = 1  # hidden layers of the dynamics MLP in the shared backbone (0-2), the heads hold the rest: 1, each head Linear-ELU-Linear (Sec. 3.3's "latter layers"; nbs/31: each head models its own policy's data best); 2 (before 2026-12-24): a head is one Linear
     batch_size: int = 1024
     horizon: int = 5  # H of the TOLD loss (sub-trajectory length)
     rho: float = 0.5  # temporal weight rho^t of the TOLD loss
