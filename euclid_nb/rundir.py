@@ -13,8 +13,8 @@ from .config import Config, ConfigError  # torch is imported where it is used: t
 __all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'SITTINGS_FILE', 'RunError',
            'RunInterrupted', 'Terminated', 'handle_sigterm', 'stop_pending', 'tmp_path', 'atomic_write',
            'remove_stale_tmp', 'CSVLog', 'RunLock', 'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir',
-           'unpickling_refusal', 'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished', 'machine_info',
-           'record_sitting']
+           'unpickling_refusal', 'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished', 'check_finished_logs',
+           'machine_info', 'record_sitting']
 
 # %% ../nbs/10a_rundir.ipynb #5d5b9312
 class RunError(Exception):
@@ -215,8 +215,40 @@ def mark_done(out, frames: int, wall_s: float):
 def finished(out) -> dict | None:
     "`done.json` of a finished run, else None."
     f = Path(out) / DONE_FILE
-    try: return json.loads(f.read_text()) if f.exists() else None
+    try: d = json.loads(f.read_text()) if f.exists() else None
     except ValueError: return None  # a damaged mark: the checkpoint decides
+    if d is None: return None
+    if not (isinstance(d, dict) and isinstance(d.get("frames"), int) and not isinstance(d["frames"], bool)):
+        raise RunError(f"{f} is damaged (expected {{\"frames\": N, \"wall_s\": S}}, got {json.dumps(d)[:60]}); "
+                       "delete it and rerun the same command: the checkpoint, if any, resumes the run", code=2)
+    return d
+
+def check_finished_logs(out, # a finished run's folder (its done.json read)
+                        frames: int, # done.json's frames
+                        evaluates: bool = True, # the run writes eval.csv (not pre-training or zero-shot)
+                       ) -> list[str]:
+    "A finished run's logs against its final checkpoint (which holds them whole) and done.json: a log cut short is restored from the checkpoint; what cannot be restored is returned, one line each."
+    out, said = Path(out), []
+    logs = None
+    if (out / "checkpoint.pt").exists():
+        import torch
+        try: logs = torch.load(out / "checkpoint.pt", map_location="cpu", weights_only=True).get("logs")
+        except Exception: logs = None  # a damaged checkpoint restores nothing; the checks below still run
+    for name in ("eval.csv", "train.csv"):
+        f = out / name
+        try: have = f.open(newline="").read() if f.exists() else ""  # as written: the csv module ends its rows with \r\n
+        except (OSError, UnicodeDecodeError): have = None
+        full = (logs or {}).get(name)
+        if full and have != full and (have is None or full.startswith(have)):
+            atomic_write(f, full); said.append(f"{f}: was cut short; restored from checkpoint.pt")
+    if evaluates:
+        try: rows = [l for l in (out / "eval.csv").read_text().splitlines()[1:] if l.strip()]
+        except (OSError, UnicodeDecodeError): rows = []
+        last = int(float(rows[-1].split(",")[0])) if rows else None
+        if last is None or last < frames:
+            said.append(f"{out / 'eval.csv'}: ends at frame {last if last is not None else '(none)'} but the run finished at "
+                        f"frame {frames} (done.json) and no checkpoint.pt holds the rest: its final numbers are missing")
+    return said
 
 # %% ../nbs/10a_rundir.ipynb #6d53383b
 SITTINGS_FILE = "sittings.csv"

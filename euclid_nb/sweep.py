@@ -18,7 +18,7 @@ from .config import METHODS, ConfigError, make_config
 from .costs import (episode_rate, eval_rate, frames_left, learning_start, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config,
                              spec_kind, this_machine)
 import pandas as pd
-from .rundir import RunError, RunInterrupted, Terminated, finished
+from .rundir import RunError, RunInterrupted, Terminated, finished, check_finished_logs
 try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
@@ -245,7 +245,9 @@ def _threads(run: Run, default: int) -> int:
 def done_summary(out, # a run folder
                 ) -> str | None:
     "One line on the finished run in `out` (`done.json`: 'N frames, S s'; a `zero_shot.json` with all its tasks: 'N tasks zero-shot, S s'), else None."
-    if (done := finished(out)) is not None: return f"{done.get('frames', '?')} frames, {round(done.get('wall_s') or 0)} s"
+    try: done = finished(out)
+    except RunError: done = None  # a damaged done.json: not finished here; the run's own command says what is wrong
+    if done is not None: return f"{done.get('frames', '?')} frames, {round(done.get('wall_s') or 0)} s"
     try:
         cfg, res = (json.loads((Path(out) / f).read_text()) for f in ("config.json", "zero_shot.json"))
         if set(cfg["tasks"]) <= set(res["tasks"]): return f"{len(res['tasks'])} tasks zero-shot, {round(res.get('wall_s') or 0)} s"
@@ -696,7 +698,11 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
         if diffs:  # finished with settings the manifest no longer declares: neither reused as if it were its run, nor deleted
             pool.status[r.name] = "differs"; pool.why[r.name] = "finished with other settings than the manifest declares: " + "; ".join(diffs)
             pool.say(f"differs {r.name}: {pool.why[r.name]}")
-        else: pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
+        else:
+            pool.status[r.name] = "skipped"; pool.say(f"skip   {r.name} (finished)")
+            if (done := finished(r.out)) is not None:  # its logs against done.json and its final checkpoint: restored or reported
+                for line in check_finished_logs(r.out, done["frames"], evaluates=r.spec["command"] in ("train", "finetune")):
+                    pool.say(f"       {line}")
     pool.run([r for r in m.runs if r.name not in pool.status])
     n = Counter(pool.status.values())
     pool.say(f"{len(m.runs)} runs" + (f" ({len(m.parents)} of them only as the pre-trainings the selected ones start from)" if m.parents else "")

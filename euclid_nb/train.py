@@ -18,7 +18,8 @@ from .buffer import ReplayBuffer
 from .loop_agent import LoopAgent, check_mode
 from .snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
 from .rundir import (RunError, RunInterrupted, Terminated, stop_pending, CSVLog, atomic_write, check_out_dir, open_run_dir, record_sitting,
-                              prepare_run_dir, snapshot_ref, remove_stale_tmp, save_checkpoint, load_checkpoint, mark_done, finished)
+                              prepare_run_dir, snapshot_ref, remove_stale_tmp, save_checkpoint, load_checkpoint, mark_done, finished,
+                              check_finished_logs)
 
 # %% auto #0
 __all__ = ['AGENT_CLASSES', 'AGENTS', 'open_snapshot', 'rng_state', 'set_rng_state', 'evaluate', 'AgentRegistry', 'LoopState',
@@ -191,6 +192,7 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
         prepare_run_dir(out, cfg, extra)
         done = finished(out)
         if done:
+            for line in check_finished_logs(out, done["frames"], evaluates=mode != "pretrain"): print(line, file=sys.stderr)
             if progress: print(f"{out}: already finished ({done['frames']} frames); nothing to do", file=sys.stderr)
             return out
         remove_stale_tmp(out)

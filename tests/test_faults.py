@@ -131,6 +131,23 @@ def test_damaged_checkpoint_is_a_message_and_deleting_it_restarts(baseline, tmp_
     ck.unlink(); euclid(SCRATCH, out)  # following the advice works
     same_run(baseline / "scratch", out)
 
+def test_a_finished_runs_damaged_logs_are_restored_or_reported(baseline, tmp_path):
+    "Issue 43: done.json no longer outranks the logs: cut short, they come back from the final checkpoint; without one, the run says its final numbers are missing."
+    out = tmp_path / "run"; shutil.copytree(baseline / "scratch", out)
+    ev, tr = (out / "eval.csv").read_bytes(), (out / "train.csv").read_bytes()
+    first_two = b"".join(ev.splitlines(keepends=True)[:2])  # the header and frame 0: a log cut short by a crash
+    (out / "eval.csv").write_bytes(first_two); (out / "train.csv").write_bytes(tr[: len(tr) // 2])
+    r = euclid(SCRATCH, out)
+    assert "eval.csv: was cut short; restored from checkpoint.pt" in r.stderr and "train.csv: was cut short" in r.stderr, r.stderr
+    assert (out / "eval.csv").read_bytes() == ev and (out / "train.csv").read_bytes() == tr
+    (out / "checkpoint.pt").unlink(); (out / "eval.csv").write_bytes(first_two)
+    r = euclid(SCRATCH, out)
+    assert "ends at frame 0 but the run finished at frame 400" in r.stderr and "final numbers are missing" in r.stderr, r.stderr
+    for bad in ('"x"', "7", '{"a": 1}'):  # a done.json of the wrong shape: one line, exit 2
+        (out / "done.json").write_text(bad)
+        r = euclid(SCRATCH, out, check=False)
+        assert r.returncode == 2 and "done.json is damaged" in r.stderr and "Traceback" not in r.stderr, r.stderr
+
 def test_demo_on_a_fresh_clone_gets_past_its_first_episode(tmp_path):
     clone = tmp_path / "clone"
     r = subprocess.run(["git", "clone", "-q", "--depth", "1", f"file://{ROOT}", str(clone)], capture_output=True, text=True)
