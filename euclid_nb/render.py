@@ -5,7 +5,7 @@ the same task and initial state, with each one's return so far written on every 
 
 # %% ../nbs/16a_render.ipynb #732da633
 from __future__ import annotations
-import json
+import json, os
 from pathlib import Path
 import numpy as np
 from .config import ConfigError, from_dict, set_seed
@@ -102,6 +102,9 @@ def render_run(run_dir, # a fine-tuning or from-scratch run folder with a checkp
     out = Path(out) if out is not None else Path(run_dir) / "rollout.gif"
     if out.suffix.lower() != ".gif": raise ValueError(f"--out {out}: the animation is a GIF, name it *.gif")
     agent, cfg, mode, frame = load_run_agent(run_dir)
+    try: out.parent.mkdir(parents=True, exist_ok=True)  # before the rollouts: a folder that cannot be written is said at once
+    except OSError as e: raise RunError(f"--out {out}: cannot make its folder ({e.strerror or e})") from None
+    if not os.access(out.parent, os.W_OK): raise RunError(f"--out {out}: its folder {out.parent} is not writable")
     envs = [make_env(cfg.task, seed=seed, action_repeat=action_repeat(cfg)) for _ in range(2)]
     steps = max(1, min(episode_frames, envs[0].episode_frames) // envs[0].action_repeat)
     cam = CAMERA.get(domain_of(cfg.task), 0)
@@ -114,6 +117,6 @@ def render_run(run_dir, # a fine-tuning or from-scratch run folder with a checkp
     pics = [np.concatenate([_caption(fa[min(i, len(fa) - 1)], [who, f"return {ra[min(i, len(ra) - 1)]:.1f}"]), gap,
                             _caption(fb[min(i, len(fb) - 1)], ["uniform random", f"return {rb[min(i, len(rb) - 1)]:.1f}"])], axis=1)
             for i in range(max(len(fa), len(fb)))]
-    out.parent.mkdir(parents=True, exist_ok=True)
-    _save_gif(pics, out, ms=round(1000 * every * envs[0].action_repeat * EPISODE_TIME[domain_of(cfg.task)][1]))
+    try: _save_gif(pics, out, ms=round(1000 * every * envs[0].action_repeat * EPISODE_TIME[domain_of(cfg.task)][1]))
+    except OSError as e: raise RunError(f"cannot write {out}: {e.strerror or e}") from None
     return out

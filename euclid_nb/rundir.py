@@ -132,9 +132,14 @@ def check_out_dir(out) -> Path:
     "`out` as a `Path`, or `RunError` when it cannot be a run folder (empty, a file, below a file)."
     if out is None or not str(out).strip(): raise RunError("--out is empty: give a run folder, e.g. --out runs/my_run")
     p = Path(out)
-    if p.exists() and not p.is_dir(): raise RunError(f"--out {out} is a file, not a folder")
-    for parent in p.parents:
-        if parent.exists() and not parent.is_dir(): raise RunError(f"--out {out} lies below {parent}, which is a file")
+    long = [part for part in p.parts if len(os.fsencode(part)) > 255]  # the usual file systems' limit on one name
+    if long: raise RunError(f"--out {str(out)[:80]}...: its folder name {long[0][:40]}... is {len(os.fsencode(long[0]))} bytes long; "
+                            "a file system allows at most 255", code=2)
+    try:
+        if p.exists() and not p.is_dir(): raise RunError(f"--out {out} is a file, not a folder")
+        for parent in p.parents:
+            if parent.exists() and not parent.is_dir(): raise RunError(f"--out {out} lies below {parent}, which is a file")
+    except OSError as e: raise RunError(f"--out {str(out)[:120]}: {e.strerror or e}", code=2) from None
     return p
 
 def open_run_dir(out) -> RunLock:

@@ -626,7 +626,10 @@ def parse_deadline(s: str, # HH:MM (the next time the clock shows it), an ISO da
     "`--deadline` as seconds since the epoch; `ConfigError` for anything else, or for a time already past."
     now = time.time() if now is None else now
     s = str(s).strip()
-    if s.startswith("+") and (d := parse_duration(s)) is not None: return now + d
+    if s.startswith("+") and (d := parse_duration(s)) is not None:
+        if d <= 0: raise ConfigError(f"--deadline {s}: that is now, not a time ahead; give one such as +90m")
+        if d > 366 * 86_400: raise ConfigError(f"--deadline {s}: more than a year ahead; give a time within a year, such as +12h")
+        return now + d
     if (m := re.fullmatch(r"(\d{1,2}):(\d{2})", s)) and int(m[1]) < 24 and int(m[2]) < 60:
         t = time.localtime(now)
         at = time.mktime((t.tm_year, t.tm_mon, t.tm_mday, int(m[1]), int(m[2]), 0, 0, 0, -1))
@@ -658,6 +661,11 @@ def sweep(manifest, # path of a TOML manifest
     grace_s = 0.0 if grace is None else parse_duration(grace)
     if grace_s is None: raise ConfigError(f"--grace {grace}: give a duration such as 10m, 90s or 1h")
     m = select_runs(load_manifest(manifest, Path(root).absolute() if backend == "ray" else root), only, stage)  # a Ray task's cwd is not ours
+    if not dry_run:  # where the runs go must be a folder this process can make and write
+        where = Path(root) / m.id
+        try: where.mkdir(parents=True, exist_ok=True)
+        except OSError as e: raise ConfigError(f"--root {root}: cannot make {where} ({e.strerror or e})") from None
+        if not os.access(where, os.W_OK): raise ConfigError(f"--root {root}: {where} is not writable")
     asked = workers
     workers = workers or threads_per_run(1)
     t = threads_per_run(workers)

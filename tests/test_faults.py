@@ -204,7 +204,8 @@ def test_bad_input(capsys, tmp_path, argv, code, phrase):
 
 def test_bad_out_folders(capsys, tmp_path, monkeypatch):
     f = tmp_path / "file"; f.write_text("x")
-    for out, phrase in ((f, "is a file"), (f / "run", "which is a file"), ("", "--out is empty")):
+    for out, phrase in ((f, "is a file"), (f / "run", "which is a file"), ("", "--out is empty"),
+                        (tmp_path / ("x" * 300) / "run", "at most 255")):  # a name over the limit was a traceback
         code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
         assert code == 2 and phrase in err, err
     def denied(self, *a, **k): raise PermissionError(13, "Permission denied", str(self))

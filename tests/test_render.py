@@ -65,7 +65,8 @@ def test_refusals_are_one_line_and_exit_2(runs, tmp_path, case, msg):
     assert code == 2 and msg in err and err.startswith("euclid: error: ") and len(err.strip().splitlines()) == 1, err
     if case == "pretrain": assert "no return to show" in err and "euclid finetune --snapshot" in err
 
-@pytest.mark.parametrize("args,msg", [(["--out", "x.mp4"], "name it *.gif"), (["--episode-frames", "0"], "must be an int > 0")])
+@pytest.mark.parametrize("args,msg", [(["--out", "x.mp4"], "name it *.gif"), (["--episode-frames", "0"], "must be an int > 0"),
+                                      (["--out", "/proc/euclid_nb_test/a.gif"], "cannot make its folder")])  # was PIL's traceback
 def test_bad_options_exit_2(runs, args, msg):
     code, err = euclid_here("render", str(runs / "scratch"), *args)
     assert code == 2 and msg in err, err

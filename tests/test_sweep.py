@@ -128,8 +128,13 @@ def test_dry_run_into_a_closed_pipe_stops_quietly(tmp_path):
 
 def test_bad_deadline_is_one_line_and_exit_2(tmp_path):
     "In this process: a traceback would fail the test as an exception (the shell's side is the bad-manifest test's)."
-    for bad, says in (("6pm", "give HH:MM"), ("2020-01-01T00:00", "already past")):
+    for bad, says in (("6pm", "give HH:MM"), ("2020-01-01T00:00", "already past"), ("+0s", "that is now"),
+                      ("+9999999999999999999999h", "more than a year ahead")):  # was an OverflowError's traceback
         code, _, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--deadline", bad])
+        assert code == 2 and says in err and err.count("\n") == 1, err
+    (tmp_path / "a_file").write_text("")
+    for root, says in ((tmp_path / "a_file", "Not a directory"), (Path("/proc/euclid_nb_test"), "cannot make")):  # were tracebacks
+        code, _, err = _main(["sweep", str(SMOKE), "--root", str(root)])
         assert code == 2 and says in err and err.count("\n") == 1, err
     code, _, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--fill-idle"])  # head starts fill the slots a deadline leaves idle: none without one
     assert code == 2 and err.strip() == "euclid: error: --fill-idle: only with --deadline (it fills the slots that the deadline leaves idle)", err
