@@ -108,11 +108,11 @@ def parser() -> argparse.ArgumentParser:
 # %% ../nbs/14_cli.ipynb #be7625ea
 _FLAGS = {"seed": "--seed", "task": "--task", "domain": "--domain", "method": "--agent", "profile": "--profile"}
 
-def _check_overrides(overrides):
-    "The run's identity (seed, task, domain, method, profile) has one way in: its flag, never `--set`."
+def _check_overrides(overrides, flags: dict = _FLAGS):
+    "The run's identity (seed, task, domain, method, profile) has one way in: its flag (`flags`: the command's own), never `--set`."
     for a in overrides:
         key = a.split("=", 1)[0].strip()
-        if key in _FLAGS: raise ConfigError(f"--set {a}: {key} is set with {_FLAGS[key]}, not with --set")
+        if key in flags: raise ConfigError(f"--set {a}: {key} is set with {flags[key]}, not with --set")
 
 def build_config(args) -> tuple:
     "The run's `Config` and mode from parsed `args`."
@@ -149,7 +149,7 @@ def _command(args):
               address=args.address, only=args.only, stage=args.stage, deadline=args.deadline, fill_idle=args.fill_idle, grace=args.grace); return
     if args.command == "demo":
         from euclid_nb.demo import run_demo
-        _check_overrides(args.overrides)
+        _check_overrides(args.overrides, {**_FLAGS, "seed": "--seeds (seeds 0..N-1)"})
         run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, profile=args.profile, progress=not args.no_progress); return
     if args.command == "render":
         from euclid_nb.render import render_run

@@ -4,7 +4,7 @@
 
 # %% ../nbs/00_config.ipynb #bacf08d9
 from __future__ import annotations
-import dataclasses, json, math, os, random, typing
+import dataclasses, difflib, json, math, os, random, typing
 from dataclasses import dataclass, field, fields, asdict, is_dataclass
 from pathlib import Path
 import numpy as np
@@ -224,7 +224,8 @@ def validate(cfg: Config) -> Config:
     _check(cfg.method in METHODS, "method", f"{cfg.method!r} is not one of {METHODS}")
     _check(cfg.explore.method in EXPLORE_METHODS, "explore.method", f"{cfg.explore.method!r} is not one of {EXPLORE_METHODS}")
     _check(cfg.profile in PROFILES or cfg.profile == "custom", "profile", f"{cfg.profile!r} is not one of {tuple(PROFILES)}")
-    _check(isinstance(cfg.seed, int) and cfg.seed >= 0, "seed", f"must be an int >= 0, got {cfg.seed!r}")
+    _check(isinstance(cfg.seed, int) and not isinstance(cfg.seed, bool) and 0 <= cfg.seed < 2**32, "seed (--seed)",
+           f"must be an int in [0, 2**32) (the simulator's seed range), got {cfg.seed!r}")
     for f in fields(cfg):  # inf and nan are never a setting
         sec = getattr(cfg, f.name)
         for g in fields(sec) if is_dataclass(sec) else ():
@@ -336,8 +337,13 @@ def override(cfg: Config, *assignments: str, **kw) -> Config:
     allowed = _keys(cfg)
     for key, value in items:
         if key not in allowed:
-            close = [k for k in allowed if k.split(".")[-1] == key.split(".")[-1]]
-            hint = f"; did you mean {close}?" if close else f"; valid keys: {', '.join(allowed)}"
+            leaf = key.split(".")[-1]
+            close = [k for k in allowed if k.split(".")[-1] == leaf] or difflib.get_close_matches(key, allowed, n=3, cutoff=0.6) \
+                or [k for k in allowed if k.split(".")[-1] in difflib.get_close_matches(leaf, [a.split(".")[-1] for a in allowed], n=3)]
+            section = [k for k in allowed if k.startswith(key.split(".")[0] + ".")]
+            hint = (f"; did you mean {' or '.join(close[:3])}?" if close else
+                    f"; the keys of {key.split('.')[0]}: {', '.join(k.split('.', 1)[1] for k in section)}" if section else
+                    f"; the sections: {', '.join(dict.fromkeys(k.split('.')[0] for k in allowed if '.' in k))}")
             raise ConfigError(f"unknown config key {key!r}{hint}")
         *path, leaf = key.split(".")
         node, obj = d, cfg

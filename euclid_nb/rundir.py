@@ -168,6 +168,13 @@ def _differs(old: dict, new: dict, out) -> list[str]:
             _snapshot_file(old["snapshot"], out) != _snapshot_file(new["snapshot"], out)): keys.append("snapshot")
     return keys
 
+def _leaf_diffs(old, new, key: str) -> list[str]:
+    "What differs between two config values, by dotted key: 'key: folder OLD, now NEW'."
+    if isinstance(old, dict) and isinstance(new, dict):
+        return [d for k in sorted(set(old) | set(new)) if old.get(k) != new.get(k) for d in _leaf_diffs(old.get(k), new.get(k), f"{key}.{k}")]
+    absent = "(not recorded)"
+    return [f"{key}: folder {absent if old is None else json.dumps(old)}, now {absent if new is None else json.dumps(new)}"]
+
 def prepare_run_dir(out, cfg: Config, extra: dict | None = None) -> Path:
     "Write `config.json` in the (locked) folder `out`, or check it: refuse a folder that holds another run."
     out = Path(out); f = out / "config.json"
@@ -177,7 +184,11 @@ def prepare_run_dir(out, cfg: Config, extra: dict | None = None) -> Path:
         except (OSError, ValueError) as e:
             raise RunError(f"{f} is damaged ({type(e).__name__}: {e}); restore it, or use a new --out folder") from None
         diff = _differs(old, new, out) if isinstance(old, dict) else ["(not a JSON object)"]
-        if diff: raise RunError(f"{out} holds a different run (config differs in {diff}); use a new --out folder")
+        if diff:
+            said = [d for k in diff for d in _leaf_diffs(old.get(k, ABSENT_MEANS.get(k)) if isinstance(old, dict) else old, new.get(k), k)][:6]
+            more = "; a finished run's budget is extended in a new folder (the old one keeps its run)" \
+                if any(k in ("train", "pretrain") for k in diff) else ""
+            raise RunError(f"{out} holds a different run ({'; '.join(said)}); use a new --out folder{more}")
     else:
         found = [n for n in RUN_FILES if (out / n).exists()] + sorted(p.name for p in out.glob("snapshot_*.pt"))
         if found: raise RunError(f"{out} holds {', '.join(found)} but no config.json: not a euclid_nb run folder, "
