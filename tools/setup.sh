@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Creates .venv and installs euclid_nb with its dev and ray extras on the CPU torch wheel (ray: `euclid sweep --backend
-# ray`, which the tests run; about 250 MB installed, seconds to install).
+# ray`, which the tests run; about 2.1 GB installed, 2-5 minutes on this project's machine).
 # On a GPU machine, install the CUDA torch build you want first (e.g. `pip install torch`), then `pip install -e ".[dev,ray]"`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
