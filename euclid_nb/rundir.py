@@ -12,9 +12,9 @@ from .config import Config, ConfigError  # torch is imported where it is used: t
 # %% auto #0
 __all__ = ['LOCK_FILE', 'RUN_FILES', 'DERIVED_KEYS', 'ABSENT_MEANS', 'CHECKPOINT_KEYS', 'DONE_FILE', 'SITTINGS_FILE', 'RunError',
            'RunInterrupted', 'Terminated', 'handle_sigterm', 'stop_pending', 'tmp_path', 'atomic_write',
-           'remove_stale_tmp', 'CSVLog', 'RunLock', 'check_out_dir', 'open_run_dir', 'snapshot_ref', 'prepare_run_dir',
-           'unpickling_refusal', 'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished', 'check_finished_logs',
-           'machine_info', 'record_sitting']
+           'remove_stale_tmp', 'CSVLog', 'RunLock', 'held_by', 'check_out_dir', 'open_run_dir', 'snapshot_ref',
+           'prepare_run_dir', 'unpickling_refusal', 'save_checkpoint', 'load_checkpoint', 'mark_done', 'finished',
+           'check_finished_logs', 'machine_info', 'record_sitting']
 
 # %% ../nbs/10a_rundir.ipynb #5d5b9312
 class RunError(Exception):
@@ -124,6 +124,15 @@ class RunLock:
 
     def __enter__(self): return self if self._f is not None else self.acquire()
     def __exit__(self, *exc): self.release()
+
+def held_by(out) -> str | None:
+    "The pid of the process that holds run folder `out` (as its .lock says), or None if no process holds it."
+    f = Path(out) / LOCK_FILE
+    if not f.exists(): return None
+    with open(f, "a+") as h:
+        try: fcntl.flock(h, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError: h.seek(0); return h.read().strip() or "unknown"
+        fcntl.flock(h, fcntl.LOCK_UN); return None
 
 # %% ../nbs/10a_rundir.ipynb #5dec2ce1
 RUN_FILES = ("checkpoint.pt", "eval.csv", "train.csv", "head_selection.json", "zero_shot.json", "done.json", "sittings.csv")

@@ -18,7 +18,7 @@ from .config import METHODS, ConfigError, make_config
 from .costs import (episode_rate, eval_rate, frames_left, learning_start, frames_reached, rates, run_frames, seconds_left, seconds_to_checkpoint, spec_config,
                              spec_kind, this_machine)
 import pandas as pd
-from .rundir import RunError, RunInterrupted, Terminated, finished, check_finished_logs
+from .rundir import RunError, RunInterrupted, Terminated, finished, check_finished_logs, held_by
 try: import tomllib
 except ModuleNotFoundError: tomllib = None  # Python 3.10: no manifests
 
@@ -700,7 +700,12 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
                  + (f" ({pool.rates.here.sum()} made on this machine, {pool.here})" if pool.here else "")
                  + (f" (and {(~pool.rates.finished.astype(bool)).sum()} started ones, which price only a kind with no finished run)" if not pool.rates.finished.all() else "")
                  + (f"; a run that its own rate says ends within {_duration(pool.grace_s)} after it goes on to its end" if pool.grace_s else ""))
-    for r in m.runs:
+    for r in m.runs:  # a run that another process holds (another sweep, a command by hand) is left to it, as are its dependents
+        if r.after in pool.status and pool.status[r.after] in ("busy", "left"):
+            pool.status[r.name] = "left"; pool.why[r.name] = f"its pre-training {r.after} runs in another process"; continue
+        if not _finished(r, m.id) and (pid := held_by(r.out)):
+            pool.status[r.name] = "busy"; pool.why[r.name] = f"running in another process (pid {pid})"
+            pool.say(f"busy   {r.name}: {pool.why[r.name]}; left to it"); continue
         if not _finished(r, m.id): continue
         diffs = _compare(json.loads((r.out / "config.json").read_text()), r, Path(root))[0]
         if diffs:  # finished with settings the manifest no longer declares: neither reused as if it were its run, nor deleted
@@ -716,13 +721,14 @@ def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     pool.say(f"{len(m.runs)} runs" + (f" ({len(m.parents)} of them only as the pre-trainings the selected ones start from)" if m.parents else "")
              + f": {n['done']} done, {n['skipped']} finished before, {n['failed']} failed, {n['blocked']} blocked"
              + (f", {n['differs']} finished with other settings" if n["differs"] else "")
+             + (f", {n['busy']} running in another process" if n["busy"] else "")
              + (f", {n['left']} left for a later sweep" if n["left"] else ""))
     left = [r.name for r in m.runs if pool.status[r.name] == "left"]
     if left: pool.say(f"  left: {', '.join(left[:8])}{f' and {len(left) - 8} more' if len(left) > 8 else ''}; the same sweep, run again, starts or resumes them")
     bad = [r for r in m.runs if pool.status[r.name] in ("failed", "blocked")]
     for r in bad: pool.say(f"  {pool.status[r.name]} {r.name}: {pool.why[r.name]} (log {r.out}.log)")
     stale = [r.name for r in m.runs if pool.status[r.name] == "differs"]
-    if deadline is not None and not sum(pool.tries.values()) and any(pool.status[r.name] == "left" for r in m.runs):
+    if deadline is not None and not sum(pool.tries.values()) and not n["busy"] and any(pool.status[r.name] == "left" for r in m.runs):
         raise RunError(f"sweep {m.id}: held every run it could start (none is priced to end, or to reach a checkpoint, before "
                        f"{time.strftime('%H:%M', time.localtime(deadline))}); nothing ran: give a later --deadline", code=1)
     if stale: raise RunError(f"sweep {m.id}: {len(stale)} finished run(s) differ from what the manifest declares now ({', '.join(stale[:4])}"

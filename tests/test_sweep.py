@@ -52,6 +52,18 @@ def test_smoke_manifest_runs_then_skips(tmp_path):
     assert before == {n: (exp / n / "train.csv").read_text() for n in RUNS}
 
 
+def test_a_run_busy_in_another_process_is_left_to_it(tmp_path):
+    "Issue 43: a run whose folder another process holds is not started, failed or blocked: the sweep says so and leaves it and what starts from it."
+    from euclid_nb.rundir import RunLock
+    held = tmp_path / "smoke" / "pretrain_walker_disagreement_s0"; held.mkdir(parents=True)
+    with RunLock(held):  # as another sweep's run would hold it
+        code, out, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--only", "pretrain_*,finetune_*"])
+    assert code == 0, out + err
+    assert f"busy   pretrain_walker_disagreement_s0: running in another process (pid {os.getpid()}); left to it" in out, out
+    assert "start  " not in out and "failed " not in out and "1 running in another process" in out, out
+    assert not (tmp_path / "smoke" / "finetune_walker_stand_s0").exists()  # its fine-tuning waits for it
+
+
 def test_killed_run_is_resumed_by_the_next_sweep_and_retried(tmp_path):
     m = tmp_path / "kill.toml"
     m.write_text('id = "kill"\nprofile = "smoke"\n[[runs]]\ncommand = "train"\ntask = "walker_stand"\nframes = 2400\n')  # 2400: a loaded machine must not finish the run between a checkpoint and the kill
