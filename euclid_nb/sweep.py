@@ -157,7 +157,9 @@ def load_manifest(path, # a TOML manifest, e.g. experiments/smoke.toml
     path = Path(path)
     if tomllib is None: raise ConfigError("reading a manifest needs Python 3.11 or later (tomllib)")
     try: top = tomllib.loads(path.read_text())
-    except OSError as e: raise ConfigError(f"cannot read the manifest {path}: {e.strerror or e}") from None
+    except OSError as e:
+        where = "" if path.is_absolute() else f" (a path relative to {Path.cwd()})"
+        raise ConfigError(f"cannot read the manifest {path}{where}: {e.strerror or e}") from None
     except tomllib.TOMLDecodeError as e: raise ConfigError(f"{path}: not valid TOML ({e})") from None
     bad = sorted(set(top) - TOP_KEYS)
     if bad: raise ConfigError(f"{path}: unknown key(s) {bad}; valid: {sorted(TOP_KEYS)}")

@@ -145,6 +145,7 @@ def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog, progress: b
             if len(log.rows()) < n: raise RunError(f"{log.path} has {len(log.rows())} rows, its checkpoint expects {n}: "
                                                    f"the log was damaged; delete {ckpt} to start again from frame 0")
             log.truncate(n)
+    print(f"{out}: resuming from its checkpoint at frame {st.frame}", file=sys.stderr)  # after a stop, a rerun says where it goes on (--no-progress too)
     return st, heads
 
 def run(cfg: Config, # the full config (method, task or domain, seed)

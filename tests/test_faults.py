@@ -84,6 +84,9 @@ def test_ctrl_c_and_sigterm_say_how_to_resume(baseline, tmp_path, sig, code, wor
     p.send_signal(sig); _, err = p.communicate(timeout=60)
     assert p.returncode == code and f"{word} at frame" in err and "rerun the same command to resume" in err, (p.returncode, masks, err)
     assert "Traceback" not in err and "the last checkpoint (frame" in err, err
+    frame = err.split("the last checkpoint (frame ")[1].split(")")[0]
+    r = euclid([*SCRATCH, "--frames", "4000"], out, fault="episode::1", check=False)  # the rerun says where it goes on (issue 43)
+    assert f"resuming from its checkpoint at frame {frame}" in r.stderr, r.stderr
 
 def _signal_masks(pid) -> str:
     "The signal lines of /proc/PID/status (blocked, ignored, caught), or why not."
