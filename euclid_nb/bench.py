@@ -124,13 +124,19 @@ def run_bench(what: str = "all", profiles=("smoke", "cpu", "paper"), seconds: fl
               precision: str | None = None): # fp32 | bf16 | auto for updates and planner (None: each profile's settings)
     "Print the benchmark tables (`euclid bench`)."
     say = (lambda *a: print(*a, file=sys.stderr)) if as_json else print
+    if what == "envs" and against is not None:
+        raise ValueError("--against times TD-MPC's networks (bench models or all); bench envs times the simulator only")
     say(f"torch {torch.__version__}, {torch.get_num_threads()} threads, device {resolve_device('auto')}")
-    if what in ("envs", "all") and not as_json:
+    envs = None
+    if what == "envs" or (what == "all" and not as_json):  # all --json: the list of profiles, as before
         from euclid_nb.envs import bench_envs
-        res = bench_envs()
-        print("\nenv frames/s (random actions, including resets)")
-        for k, v in res.items(): print(f"  {k:10s} {v:10.0f}")
-    if what not in ("models", "all"): return
+        envs = bench_envs()
+        if not as_json:
+            print("\nenv frames/s (random actions, including resets)")
+            for k, v in envs.items(): print(f"  {k:10s} {v:10.0f}")
+    if what not in ("models", "all"):
+        if as_json: print(json.dumps({"env_frames_per_s": {k: round(v) for k, v in envs.items()}}, indent=2))
+        return envs
     rows = []
     for p in profiles:
         r = bench_models(p, seconds=seconds, precision=precision)

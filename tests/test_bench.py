@@ -17,3 +17,11 @@ def test_bench_json_is_one_object_per_profile():
 
 def test_against_a_folder_that_is_not_tdmpc(tmp_path):
     with pytest.raises(ValueError, match="not TD-MPC's code"): tdmpc_code_rates(tmp_path, "smoke", seconds=0.05)
+
+def test_bench_envs_json_prints_the_env_rates(monkeypatch, capsys):
+    "Issue 43: `bench envs --json` printed nothing; now one object with each domain's frames/s."
+    import euclid_nb.envs
+    monkeypatch.setattr(euclid_nb.envs, "bench_envs", lambda: {"walker": 6900.4, "jaco": 1100.0})  # the timing itself is the env notebook's
+    from euclid_nb.bench import run_bench
+    run_bench("envs", as_json=True)
+    assert json.loads(capsys.readouterr().out) == {"env_frames_per_s": {"walker": 6900, "jaco": 1100}}

@@ -257,6 +257,7 @@ def test_foreign_checkpoint_and_damaged_config(capsys, tmp_path, baseline):
     (["demo", "--seeds", "0"], "--seeds: must be an int > 0"),
     (["bench", "--seconds", "-1"], "--seconds: must be a finite number > 0"),
     (["zero-shot", "--snapshot", "x.pt", "--episodes", "0", "--out", "z"], "--episodes: must be an int > 0"),
+    (["bench", "envs", "--against", "/tmp"], "bench envs times the simulator only"),  # was silently ignored
 ])
 def test_bad_numbers_of_other_commands(capsys, argv, phrase):
     code, err = cli(capsys, *argv)
