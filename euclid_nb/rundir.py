@@ -157,7 +157,12 @@ def open_run_dir(out) -> RunLock:
     try:
         out.mkdir(parents=True, exist_ok=True)
         return RunLock(out).acquire()
-    except OSError as e: raise RunError(f"cannot write the run folder {out}: {e.strerror or e}") from None
+    except OSError as e:
+        done = finished(out) if (out / DONE_FILE).exists() else None
+        if done:  # a finished run kept where it cannot be written (a read-only copy): nothing to do, and nothing wrong
+            raise RunError(f"{out}: already finished ({done['frames']} frames); nothing to do (its folder cannot be written: "
+                           f"{e.strerror or e})", code=0) from None
+        raise RunError(f"cannot write the run folder {out}: {e.strerror or e}") from None
 
 def snapshot_ref(snapshot, out) -> str:
     "How a run folder records its snapshot: the path relative to the folder."

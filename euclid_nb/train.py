@@ -5,7 +5,7 @@ loop, with evaluation, logs, snapshots, checkpoints and exact resume."""
 
 # %% ../nbs/11_train.ipynb #b9b5d38c
 from __future__ import annotations
-import importlib, json, random, sys, time
+import errno, importlib, json, random, sys, time
 from dataclasses import dataclass, asdict
 from pathlib import Path
 import numpy as np
@@ -363,7 +363,9 @@ def run(self: TrainLoop, stop_at_frame: int | None = None, # stop (as if killed)
                              code=143 if isinstance(e, Terminated) else 130) from None
     except OSError as e:
         self.bar.close()
+        fix = {errno.ENOSPC: "free some space", errno.EDQUOT: "free some space", errno.EACCES: "make the folder writable",
+               errno.EPERM: "make the folder writable", errno.EROFS: "move the run to a writable file system"}.get(e.errno, "mend that")
         raise RunError(f"cannot write {e.filename or self.out}: {e.strerror or e}; {_checkpoint_note(self.ckpt, self.last_ckpt)}; "
-                       f"free some space and rerun the same command to resume", code=1) from None
+                       f"{fix} and rerun the same command to resume", code=1) from None
     self.bar.close()
     return self.out

@@ -205,8 +205,9 @@ def test_bad_input(capsys, tmp_path, argv, code, phrase):
     assert got == code and phrase in err, err
     assert not out.exists(), "a refused run leaves no files"
 
-def test_bad_out_folders(capsys, tmp_path, monkeypatch):
+def test_bad_out_folders(capsys, tmp_path, monkeypatch, baseline):
     f = tmp_path / "file"; f.write_text("x")
+    shutil.copytree(baseline / "scratch", tmp_path / "finished")
     for out, phrase in ((f, "is a file"), (f / "run", "which is a file"), ("", "--out is empty"),
                         (tmp_path / ("x" * 300) / "run", "at most 255")):  # a name over the limit was a traceback
         code, err = cli(capsys, *SCRATCH, "--out", str(out), "--no-progress")
@@ -215,6 +216,8 @@ def test_bad_out_folders(capsys, tmp_path, monkeypatch):
     monkeypatch.setattr(Path, "mkdir", denied)  # a read-only place (root ignores chmod, so the OS error is simulated)
     code, err = cli(capsys, *SCRATCH, "--out", str(tmp_path / "ro" / "run"), "--no-progress")
     assert code == 2 and "cannot write the run folder" in err and "Permission denied" in err, err
+    code, err = cli(capsys, *SCRATCH, "--out", str(tmp_path / "finished"), "--no-progress")  # a finished run, read-only: nothing to do
+    assert code == 0 and "already finished (400 frames); nothing to do" in err and "Permission denied" in err, err
 
 def test_a_failed_start_leaves_nothing_and_the_retry_runs(capsys, tmp_path):
     out = tmp_path / "run"
