@@ -68,11 +68,16 @@ class CSVLog:
     "Append-only CSV whose header grows when new columns appear (rewritten atomically)."
     def __init__(self, path):
         self.path = Path(path)
-        self.fields = next(csv.reader(io.StringIO(self.text())), [])
+        try: self.fields = next(csv.reader(io.StringIO(self.text())), [])
+        except RunError: self.fields = []  # a damaged log: a resume restores it from its checkpoint, a restart rewrites it
 
     def text(self) -> str:
-        "The file's exact text ('' when it does not exist)."
-        return self.path.read_bytes().decode() if self.path.exists() else ""
+        "The file's exact text ('' when it does not exist); `RunError` naming the file if it is not UTF-8 text."
+        if not self.path.exists(): return ""
+        try: return self.path.read_bytes().decode()
+        except UnicodeDecodeError as e:
+            raise RunError(f"{self.path} is not UTF-8 text (damaged at byte {e.start}); a rerun restores it from the run's "
+                           "checkpoint, if it has one") from None
 
     def rows(self) -> list[dict]:
         "All rows so far."
@@ -97,7 +102,7 @@ class CSVLog:
     def restore(self, text: str):
         "Make the file hold exactly `text` (the log as it was at a checkpoint)."
         if text == "": self.path.unlink(missing_ok=True)
-        elif self.text() != text: atomic_write(self.path, text)
+        elif not self.path.exists() or self.path.read_bytes() != text.encode(): atomic_write(self.path, text)  # a damaged file too
         self.fields = next(csv.reader(io.StringIO(text)), [])
 
 # %% ../nbs/10a_rundir.ipynb #f1973926

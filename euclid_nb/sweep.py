@@ -156,7 +156,8 @@ def load_manifest(path, # a TOML manifest, e.g. experiments/smoke.toml
     "Read and check a manifest; `ConfigError` (one line) for anything wrong in it."
     path = Path(path)
     if tomllib is None: raise ConfigError("reading a manifest needs Python 3.11 or later (tomllib)")
-    try: top = tomllib.loads(path.read_text())
+    try: top = tomllib.loads(path.read_bytes().decode())
+    except UnicodeDecodeError as e: raise ConfigError(f"{path}: not UTF-8 text (byte {e.start}); a manifest is a UTF-8 TOML file") from None
     except OSError as e:
         where = "" if path.is_absolute() else f" (a path relative to {Path.cwd()})"
         raise ConfigError(f"cannot read the manifest {path}{where}: {e.strerror or e}") from None

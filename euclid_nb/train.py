@@ -122,11 +122,16 @@ def _checkpoint_note(ckpt: Path, frame: int) -> str:
     return (f"the last checkpoint (frame {frame}) is intact" if ckpt.exists()
             else "there is no checkpoint yet, so the rerun starts again from frame 0")
 
+def _has_rows(log: CSVLog) -> bool:
+    "Has `log` any rows (a damaged one counts as having some)?"
+    try: return bool(log.rows())
+    except RunError: return True
+
 def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog, progress: bool = True):
     "Loop state and head-selection state from `out`'s checkpoint; logs put back as they were then."
     ckpt = out / "checkpoint.pt"
     if not ckpt.exists():  # killed before its first checkpoint (or copied without it): nothing durable, start again cleanly
-        if progress and any(len(l.rows()) for l in (evals, trains)):
+        if progress and any(_has_rows(l) for l in (evals, trains)):
             print(f"{out}: its logs have no checkpoint.pt beside them (stopped before its first checkpoint, or copied without it): "
                   "it starts again from frame 0 and rewrites them", file=sys.stderr)
         for f in (evals.path, trains.path, out / "head_selection.json"): f.unlink(missing_ok=True)

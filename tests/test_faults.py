@@ -134,6 +134,17 @@ def test_damaged_checkpoint_is_a_message_and_deleting_it_restarts(baseline, tmp_
     ck.unlink(); euclid(SCRATCH, out)  # following the advice works
     same_run(baseline / "scratch", out)
 
+def test_a_log_that_is_not_utf8_does_not_block_the_resume(baseline, tmp_path):
+    "Issue 43: a damaged (non-UTF-8) train.csv named no file and blocked a resume that the checkpoint could do."
+    out = tmp_path / "run"
+    euclid(SCRATCH, out, check=False, fault="before_rename:checkpoint.pt:2")  # the first checkpoint is intact
+    (out / "train.csv").write_bytes(b"frame,episode\n\xff\xfe garbage\n")
+    euclid(SCRATCH, out)  # resumes: the checkpoint's copy of the log replaces the damaged one
+    same_run(baseline / "scratch", out)
+    bad = tmp_path / "bad.toml"; bad.write_bytes(b'id = "x\xff"\n')
+    r = subprocess.run([*EUCLID, "sweep", str(bad)], capture_output=True, text=True, env=ENV, cwd=ROOT)
+    assert r.returncode == 2 and f"{bad}: not UTF-8 text" in r.stderr and "Traceback" not in r.stderr, r.stderr
+
 def test_a_finished_runs_damaged_logs_are_restored_or_reported(baseline, tmp_path):
     "Issue 43: done.json no longer outranks the logs: cut short, they come back from the final checkpoint; without one, the run says its final numbers are missing."
     out = tmp_path / "run"; shutil.copytree(baseline / "scratch", out)
