@@ -33,7 +33,12 @@ def run_demo(out="runs/demo", # where the three runs per seed go
     pt = pretrain_frames - pretrain_frames % n_heads
     dirs = [(out / f"pretrain_walker_s{s}", out / f"finetune_{DEMO_TASK}_s{s}", out / f"scratch_{DEMO_TASK}_s{s}") for s in range(seeds)]
     done = all(finished(d) for ds in dirs for d in ds) and figure.exists()
-    if done: print(f"the demo is already done ({out}); its figure is {figure}")
+    if done: print(f"the demo is already done ({out.resolve()}); its figure is {figure}")
+    else:  # what will run, where, and for how long, before the first (silent) minutes of the first episode
+        began = any((d / "config.json").exists() for ds in dirs for d in ds)
+        print(f"euclid demo: {'resuming, ' if began else ''}into {out.resolve()}: per seed ({seeds}), EUCLID reward-free pre-training on walker "
+              f"({pt} frames), its fine-tuning on {DEMO_TASK} and TD-MPC from scratch ({finetune_frames} frames each), {profile} "
+              "profile; a seed took 35 min 40 s on this project's 2-core CPU (a fresh clone, 2026-12-23)", flush=True)
     for seed, (pdir, fdir, sdir) in enumerate(dirs):
         if done: break
         pcfg = make_config(profile, f"pretrain.pretrain_frames={pt}", f"pretrain.snapshot_frames={pt}", *overrides,
