@@ -176,8 +176,10 @@ def test_demo_on_a_fresh_clone_gets_past_its_first_episode(tmp_path):
                     and train_csv.stat().st_mtime >= lock.stat().st_mtime and len(table(train_csv)) >= 1)
         while p.poll() is None and not owns() and time.time() - t0 < 240: time.sleep(0.1)
         assert p.poll() is None, p.communicate()[1]
-        p.send_signal(sig); _, err = p.communicate(timeout=120)
+        p.send_signal(sig); said, err = p.communicate(timeout=120)
         assert p.returncode == code and "rerun the same command to resume" in err and "Traceback" not in err, err
+        opening = f"euclid demo: {'resuming, ' if sig == signal.SIGTERM else ''}into {(clone / 'runs' / 'demo').resolve()}: "
+        assert said.startswith(opening), said  # what runs, where and how long, before the first silent minutes (issue 43)
 
 # -- bad input: exit status and message, in-process (a traceback would fail the test as an exception)
 from euclid_nb.cli import main
