@@ -664,11 +664,6 @@ def sweep(manifest, # path of a TOML manifest
     grace_s = 0.0 if grace is None else parse_duration(grace)
     if grace_s is None: raise ConfigError(f"--grace {grace}: give a duration such as 10m, 90s or 1h")
     m = select_runs(load_manifest(manifest, Path(root).absolute() if backend == "ray" else root), only, stage)  # a Ray task's cwd is not ours
-    if not dry_run:  # where the runs go must be a folder this process can make and write
-        where = Path(root) / m.id
-        try: where.mkdir(parents=True, exist_ok=True)
-        except OSError as e: raise ConfigError(f"--root {root}: cannot make {where} ({e.strerror or e})") from None
-        if not os.access(where, os.W_OK): raise ConfigError(f"--root {root}: {where} is not writable")
     asked = workers
     workers = workers or threads_per_run(1)
     t = threads_per_run(workers)
@@ -694,6 +689,10 @@ def _rates(root, threads: int, here):
 def _run_all(pool: _Pool, root, deadline: float | None = None) -> dict:
     "Skip `pool`'s finished runs, run the others (those that fit before `deadline`), end with the summary; `RunError` (exit 1) if one failed."
     m, t = pool.m, pool.threads
+    where = Path(root) / m.id  # where the runs go must be a folder this process can make and write (made once a pool is up)
+    try: where.mkdir(parents=True, exist_ok=True)
+    except OSError as e: raise ConfigError(f"--root {root}: cannot make {where} ({e.strerror or e})") from None
+    if not os.access(where, os.W_OK): raise ConfigError(f"--root {root}: {where} is not writable")
     pool.say(f"{len(m.runs)} runs, {pool.workers} at a time, {t} thread{'s' * (t != 1)} each, into {Path(root) / m.id}")
     if deadline is not None:
         pool.deadline, pool.root, pool.here = deadline, root, this_machine() if pool.prices_here else None
