@@ -192,8 +192,8 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
         metrics.update(self.learner.update(batch, reward=reward, head=head, cond=cond, policy_extra_loss=extra))
         if batch.weight is not None: buffer.update_priorities(batch.index, self.learner.last_priority)
         # how the live policy sits: the share of saturated actions, the squared distance to each earlier policy's mean
-        metrics["pi_saturated"] = (seen["mu"].abs() > 0.95).float().mean().item()
-        metrics["pi_pre_tanh"] = seen["u"].abs().median().item()  # tanh'(u) = 1 - tanh(u)^2: ~0.07 at 2, ~0.0002 at 5
+        sat, pre = torch.stack([(seen["mu"].abs() > 0.95).float().mean(), seen["u"].abs().median()]).tolist()  # one sync
+        metrics["pi_saturated"], metrics["pi_pre_tanh"] = sat, pre  # tanh'(u) = 1 - tanh(u)^2: ~0.07 at 2, ~0.0002 at 5
         if "earlier" in seen:
             metrics["pi_dist_earlier"] = (seen["mu"] - seen["earlier"].float()).pow(2).sum(-1).mean().item()
         return metrics
