@@ -6,10 +6,11 @@
 from __future__ import annotations
 import argparse, json, math, os, sys, warnings
 from pathlib import Path
-from .config import ConfigError, make_config, override, PROFILES, EXPLORE_METHODS
+from .core.config import ConfigError, PROFILES, EXPLORE_METHODS
+from .run.spec import IDENTITY_FLAGS, check_overrides, run_config
 
 # %% auto #0
-__all__ = ['parser', 'build_config', 'main']
+__all__ = ['parser', 'main']
 
 # %% ../nbs/14_cli.ipynb #b970ba1a
 def _positive_int(s: str) -> int:
@@ -106,71 +107,54 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 # %% ../nbs/14_cli.ipynb #be7625ea
-_FLAGS = {"seed": "--seed", "task": "--task", "domain": "--domain", "method": "--agent", "profile": "--profile"}
-
-def _check_overrides(overrides, flags: dict = _FLAGS):
-    "The run's identity (seed, task, domain, method, profile) has one way in: its flag (`flags`: the command's own), never `--set`."
-    for a in overrides:
-        key = a.split("=", 1)[0].strip()
-        if key in flags: raise ConfigError(f"--set {a}: {key} is set with {flags[key]}, not with --set")
-
-def build_config(args) -> tuple:
-    "The run's `Config` and mode from parsed `args`."
-    from euclid_nb.envs import TASKS, DOMAINS
-    _check_overrides(args.overrides)
-    if args.command in ("train", "finetune") and args.task not in TASKS:
-        raise ValueError(f"unknown task {args.task!r}; valid tasks: {', '.join(TASKS)}")
-    if args.command == "pretrain" and args.domain not in DOMAINS:
-        raise ValueError(f"unknown domain {args.domain!r}; valid domains: {', '.join(DOMAINS)}")
-    frames = [] if args.frames is None else [f"{'pretrain.pretrain' if args.command == 'pretrain' else 'train.train'}_frames={args.frames}"]
-    if args.command == "train":
-        if args.variant and args.agent != "tdmpc": raise ValueError(f"--variant {args.variant} is a variant of --agent tdmpc, not {args.agent}")
-        return make_config(args.profile, *args.overrides, *frames, method=args.agent, task=args.task, seed=args.seed,
-                           variant=args.variant), "scratch"
-    if args.command == "pretrain":
-        return make_config(args.profile, f"explore.method={args.explore}", *args.overrides, *frames, method=args.agent,
-                           domain=args.domain, seed=args.seed), "pretrain"
-    from euclid_nb.train import open_snapshot, finetune_config
-    # the architecture, the exploration module it carries and the env settings are the snapshot's
-    return finetune_config(open_snapshot(args.snapshot), args.profile, args.task, args.seed, (*args.overrides, *frames)), "finetune"
+def _config(args) -> tuple:
+    "The run's `Config`, mode and snapshot (read once: a fine-tuning's) from parsed `args` (`spec.run_config`, as a manifest's runs)."
+    snap = None
+    if args.command == "finetune":
+        from euclid_nb.agents.snapshot import read_snapshot  # torch, for a fine-tuning only
+        snap = read_snapshot(args.snapshot)
+    cfg, mode = run_config(args.command, args.profile, args.seed, args.overrides, args.frames, agent=getattr(args, "agent", None),
+                           variant=getattr(args, "variant", None), explore=getattr(args, "explore", None),
+                           domain=getattr(args, "domain", None), task=getattr(args, "task", None), snap=snap)
+    return cfg, mode, snap
 
 def _command(args):
     if args.command == "bench":
-        from euclid_nb.bench import run_bench
+        from euclid_nb.ops.bench import run_bench
         bad = [p for p in args.profiles.split(",") if p not in PROFILES]
         if bad: raise ConfigError(f"--profiles: {bad} not in {tuple(PROFILES)}")
         run_bench(args.what, profiles=args.profiles.split(","), seconds=args.seconds, as_json=args.json,
                   against=args.against, precision=args.precision); return
     if args.command == "sweep":
-        from euclid_nb.sweep import sweep, adopt
+        from euclid_nb.ops.sweep import sweep, adopt
         if args.adopt: adopt(args.manifest, root=args.root); return
         if args.retries < 0: raise ConfigError(f"--retries {args.retries}: must be >= 0")
         sweep(args.manifest, backend=args.backend, root=args.root, workers=args.workers, retries=args.retries, dry_run=args.dry_run,
               address=args.address, only=args.only, stage=args.stage, deadline=args.deadline, fill_idle=args.fill_idle, grace=args.grace); return
     if args.command == "demo":
-        from euclid_nb.demo import run_demo
-        _check_overrides(args.overrides, {**_FLAGS, "seed": "--seeds (seeds 0..N-1)"})
+        from euclid_nb.ops.demo import run_demo
+        check_overrides(args.overrides, {**IDENTITY_FLAGS, "seed": "--seeds (seeds 0..N-1)"})
         run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, profile=args.profile, progress=not args.no_progress); return
     if args.command == "render":
-        from euclid_nb.render import render_run
+        from euclid_nb.run.render import render_run
         print(f"done: {render_run(args.run_dir, out=args.out, episode_frames=args.episode_frames, seed=args.seed)}"); return
     if args.command == "inspect":
         import torch
-        from euclid_nb.inspect_snapshot import inspect_snapshot, format_inspection
+        from euclid_nb.run.inspect import inspect_snapshot, format_inspection
         torch.set_num_threads(1)  # small networks, one episode per policy: one thread is the fastest here
         res = inspect_snapshot(args.snapshot, episodes=args.episodes, seed=args.seed)
         print(json.dumps(res, indent=2) if args.json else format_inspection(res)); return
     if args.command == "zero-shot":
-        from euclid_nb.zero_shot import run_zero_shot
-        _check_overrides(args.overrides)
+        from euclid_nb.run.zero_shot import run_zero_shot
+        check_overrides(args.overrides)
         res = run_zero_shot(args.snapshot, args.tasks.split(",") if args.tasks else None, args.out, profile=args.profile,
                             seed=args.seed, episodes=args.episodes, overrides=tuple(args.overrides), progress=not args.no_progress)
         if args.no_progress or sys.stderr.isatty():  # in a log, run_zero_shot has written one line per task already
             for t, r in res["tasks"].items(): print(f"{t}: returns per head {r['returns']}, best head {r['best_head']}")
         print(f"done: {args.out}"); return
-    cfg, mode = build_config(args)
-    from euclid_nb.train import run
-    out = run(cfg, args.out, mode=mode, snapshot=getattr(args, "snapshot", None), progress=not args.no_progress)
+    cfg, mode, snap = _config(args)
+    from euclid_nb.run.train import run
+    out = run(cfg, args.out, mode=mode, snapshot=getattr(args, "snapshot", None), snap=snap, progress=not args.no_progress)
     print(f"done: {out}")
 
 def _plain_warning(message, category, filename, lineno, line=None) -> str:
@@ -179,7 +163,7 @@ def _plain_warning(message, category, filename, lineno, line=None) -> str:
 
 def main(argv=None):
     "Entry point of the `euclid` command: exit 0 done, 2 bad input, 1 a failure such as a full disk, 130/143 interrupted, 141 output closed."
-    from euclid_nb.rundir import RunError, handle_sigterm, Terminated
+    from euclid_nb.run.rundir import RunError, handle_sigterm, Terminated
     args = parser().parse_args(argv)
     handle_sigterm()
     shown, warnings.formatwarning = warnings.formatwarning, _plain_warning  # restored after: main() may run in-process

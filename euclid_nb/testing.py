@@ -14,7 +14,7 @@ from pathlib import Path
 from functools import partial
 import numpy as np
 import torch
-from .envs import DOMAINS, make_env
+from .core.envs import DOMAINS, make_env
 import mujoco
 
 # %% ../nbs/08c_testing.ipynb #df60b0b8

@@ -24,9 +24,9 @@ def install(point: str):
     def hit() -> bool:
         count["n"] += 1; return count["n"] == n
 
-    import torch, euclid_nb.train as train
-    try: import euclid_nb.rundir as rundir
-    except ImportError: rundir = train  # the code before euclid_nb.rundir (to measure what the faults did there)
+    import torch, euclid_nb.run.train as train
+    try: import euclid_nb.run.rundir as rundir
+    except ImportError: rundir = train  # the code before euclid_nb.run.rundir (to measure what the faults did there)
     real_save, real_replace = torch.save, os.replace
     name_of = lambda f: Path(getattr(f, "name", f)).name
     if kind == "save_half":

@@ -7,7 +7,7 @@ cost: the server imports them once per test process, each run forks from it.
 import io, multiprocessing, os, subprocess, sys, tempfile
 from pathlib import Path
 
-PRELOAD = ["torch", "torch._dynamo", "euclid_nb.cli", "euclid_nb.train", "fault_run"]  # torch.optim's first step imports _dynamo
+PRELOAD = ["torch", "torch._dynamo", "euclid_nb.cli", "euclid_nb.run.train", "fault_run"]  # torch.optim's first step imports _dynamo
 _ctx = None
 
 def _context():

@@ -5,8 +5,8 @@ import json
 from pathlib import Path
 import numpy as np
 import pandas as pd
-from euclid_nb.config import make_config
-from euclid_nb.sweep import load_manifest
+from euclid_nb.core.config import make_config
+from euclid_nb.ops.manifest import load_manifest
 
 ROOT = Path(__file__).resolve().parents[1]
 BASE = {"euclid": 600, "tdmpc": 500, "ddpg": 300}  # made-up final returns per method (EUCLID > TD-MPC > DDPG)

@@ -1,7 +1,7 @@
 "`euclid bench`: the figures it prints are there and well-formed (speed targets live in the bench notebook, not here)."
 import json, subprocess, sys
 import pytest
-from euclid_nb.bench import bench_models, tdmpc_code_rates
+from euclid_nb.ops.bench import bench_models, tdmpc_code_rates
 
 def test_bench_models_reports_every_figure():
     r = bench_models("smoke", seconds=0.05, precision="fp32")
@@ -20,8 +20,8 @@ def test_against_a_folder_that_is_not_tdmpc(tmp_path):
 
 def test_bench_envs_json_prints_the_env_rates(monkeypatch, capsys):
     "Issue 43: `bench envs --json` printed nothing; now one object with each domain's frames/s."
-    import euclid_nb.envs
-    monkeypatch.setattr(euclid_nb.envs, "bench_envs", lambda: {"walker": 6900.4, "jaco": 1100.0})  # the timing itself is the env notebook's
-    from euclid_nb.bench import run_bench
+    import euclid_nb.core.envs
+    monkeypatch.setattr(euclid_nb.core.envs, "bench_envs", lambda: {"walker": 6900.4, "jaco": 1100.0})  # the timing itself is the env notebook's
+    from euclid_nb.ops.bench import run_bench
     run_bench("envs", as_json=True)
     assert json.loads(capsys.readouterr().out) == {"env_frames_per_s": {"walker": 6900, "jaco": 1100}}

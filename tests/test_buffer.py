@@ -1,9 +1,9 @@
-"Randomised checks of `euclid_nb.buffer.ReplayBuffer` against a pure-Python reference (many small cases)."
+"Randomised checks of `euclid_nb.core.buffer.ReplayBuffer` against a pure-Python reference (many small cases)."
 import io
 import numpy as np
 import pytest
 import torch
-from euclid_nb.buffer import ReplayBuffer
+from euclid_nb.core.buffer import ReplayBuffer
 
 
 def reference_windows(stored, H, tags=None):
@@ -81,8 +81,8 @@ def test_cuda_buffer():
 def test_prioritized_replay_trains_and_resumes_exactly(tmp_path):
     "TD-MPC with prioritized replay (model.per_alpha=0.6): the priorities move, and a resumed run equals an uninterrupted one."
     import csv
-    from euclid_nb.config import make_config
-    from euclid_nb.train import run
+    from euclid_nb.core.config import make_config
+    from euclid_nb.run.train import run
     cfg = make_config("smoke", "model.per_alpha=0.6", method="tdmpc", task="walker_stand", seed=2)
     run(cfg, tmp_path / "full", progress=False)
     run(cfg, tmp_path / "cut", progress=False, stop_at_frame=200)
@@ -90,6 +90,6 @@ def test_prioritized_replay_trains_and_resumes_exactly(tmp_path):
     rows = lambda p: [{k: v for k, v in r.items() if k not in ("wall_s", "fps")} for r in csv.DictReader(open(p))]
     for log in ("eval.csv", "train.csv"): assert rows(tmp_path / "full" / log) == rows(tmp_path / "cut" / log), log
     import torch
-    from euclid_nb.rundir import load_checkpoint
+    from euclid_nb.run.rundir import load_checkpoint
     prio = load_checkpoint(tmp_path / "full" / "checkpoint.pt")["buffer"]["data"]["prio"]
     assert prio.std() > 0, "the learner wrote priorities back"

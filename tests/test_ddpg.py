@@ -1,15 +1,15 @@
-"""Tests of `euclid_nb.ddpg` that need real environments, files or a GPU, or loop over many cases:
+"""Tests of `euclid_nb.agents.ddpg` that need real environments, files or a GPU, or loop over many cases:
 every exploration method x reward-labelling choice, a pre-train -> snapshot -> fine-tune round on walker with the
 same calls the training loop makes, and the same on CUDA when a GPU is present."""
 import numpy as np
 import pytest
 import torch
 
-from euclid_nb.buffer import ReplayBuffer
-from euclid_nb.config import make_config
-from euclid_nb.ddpg import DDPGAgent, finetune_ddpg_agent
-from euclid_nb.snapshot import read_snapshot, save_snapshot, validate_snapshot
-from euclid_nb.envs import make_env, PRETRAIN_TASKS
+from euclid_nb.core.buffer import ReplayBuffer
+from euclid_nb.core.config import make_config
+from euclid_nb.agents.ddpg import DDPGAgent, finetune_ddpg_agent
+from euclid_nb.agents.snapshot import read_snapshot, save_snapshot, validate_snapshot
+from euclid_nb.core.envs import make_env, PRETRAIN_TASKS
 
 torch.set_num_threads(1)
 METHODS = ("disagreement", "apt", "diayn", "cic", "random")
@@ -20,7 +20,7 @@ def smoke_cfg(*over):
 
 
 def collect(agent, env, buffer, steps, cfg, mode, seed_steps, device="cpu"):
-    "What `euclid_nb.train.run` does per agent step for a DDPG agent (random seed steps, the skill hooks, updates)."
+    "What `euclid_nb.run.train.run` does per agent step for a DDPG agent (random seed steps, the skill hooks, updates)."
     ts = env.reset(); buffer.start_episode(ts.observation); agent.begin_episode()
     metrics = []
     for step in range(steps):
@@ -71,7 +71,7 @@ def test_pretrain_snapshot_finetune_walker(tmp_path):
     ms = collect(ft, task_env, buf2, 60, cfg, "finetune", seed_steps=10)
     assert ms and all(m["batch_reward"] > 0 for m in ms)  # walker_stand rewards are positive: the task reward is used
     assert (buf2.sample(100, 3).extras["skill"] == ft.skill).all()
-    # batched evaluation (one env per episode, as `euclid_nb.train.evaluate`)
+    # batched evaluation (one env per episode, as `euclid_nb.run.train.evaluate`)
     envs = [make_env("walker_stand", seed=10 + i, action_repeat=1) for i in range(3)]
     obs = np.stack([e.reset().observation for e in envs])
     acts = ft.act(obs, eval_mode=True)
@@ -105,8 +105,8 @@ def test_cuda(method, tmp_path):
 @pytest.mark.parametrize("setting,resampled", [("auto", True), ("fixed", False)])
 def test_diayn_finetuning_redraws_skills_as_urlb(tmp_path, monkeypatch, setting, resampled):
     "URLB's DIAYN fine-tuning redraws a skill every 50 steps (`finetune.skill_resampling=auto` for DDPG); `fixed` keeps skill 0."
-    from euclid_nb.train import run
-    from euclid_nb.intrinsic import DIAYN
+    from euclid_nb.run.train import run
+    from euclid_nb.core.intrinsic import DIAYN
     pcfg = make_config("smoke", "explore.method=diayn", method="ddpg", domain="walker")
     run(pcfg, tmp_path / "pt", mode="pretrain", progress=False)
     calls = []

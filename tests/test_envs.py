@@ -1,4 +1,4 @@
-"""Per-task tests of `euclid_nb.envs`: dims and episode length of all 15 tasks, custom rewards against their formulas
+"""Per-task tests of `euclid_nb.core.envs`: dims and episode length of all 15 tasks, custom rewards against their formulas
 (recomputed from the raw MuJoCo state), determinism, agreement with the stock dm_control tasks, and a clean import."""
 import math, os, subprocess, sys
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from dm_env import specs
 
-from euclid_nb import envs as E
+from euclid_nb.core import envs as E
 from euclid_nb.testing import REWARD_CHECKS, reward_pairs
 
 EXPECTED = {"walker": (24, 6, 1000, 2), "quadruped": (78, 12, 1000, 4), "jaco": (55, 9, 250, 2),
@@ -179,7 +179,7 @@ def test_step_before_reset_starts_episode():
 def _import_stderr(extra_env):
     env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY", "PYOPENGL_PLATFORM")}
     env.update(extra_env)
-    code = ("import euclid_nb.envs as E, os; e = E.make_env('walker_walk'); e.reset(); e.step([0] * 6); "
+    code = ("import euclid_nb.core.envs as E, os; e = E.make_env('walker_walk'); e.reset(); e.step([0] * 6); "
             "print(os.environ['MUJOCO_GL'])")
     r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr

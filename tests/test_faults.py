@@ -95,7 +95,7 @@ def _signal_masks(pid) -> str:
 
 SWALLOWS_SIGNAL = """
 import os, signal, sys, time
-from euclid_nb.train import TrainLoop
+from euclid_nb.run.train import TrainLoop
 end_episode = TrainLoop.end_episode
 def swallowing(self, ep):  # at frame 300, the signal lands in code that catches everything (a library's `except BaseException`)
     if self.st.frame == 300:

@@ -14,7 +14,7 @@ def relative_links(md: str):
         yield url.split("#")[0]
 
 def sources():
-    for nb in sorted((ROOT / "nbs").glob("*.ipynb")):
+    for nb in sorted((ROOT / "nbs").rglob("*.ipynb")):
         md = "\n".join("".join(c["source"]) for c in json.loads(nb.read_text())["cells"] if c["cell_type"] == "markdown")
         yield nb.relative_to(ROOT), nb.parent, md
     for readme in (ROOT / "README.md", ROOT / "experiments" / "README.md"):
@@ -31,7 +31,7 @@ def test_relative_links_finds_links_outside_code_only():
 
 def test_each_show_doc_has_a_cell_of_its_own():
     "A cell shows only its last expression: a second `show_doc` in the same cell never renders in the docs."
-    crowded = [f"{nb.name} cell {i}: {names}" for nb in sorted((ROOT / "nbs").glob("*.ipynb"))
+    crowded = [f"{nb.name} cell {i}: {names}" for nb in sorted((ROOT / "nbs").rglob("*.ipynb"))
                for i, c in enumerate(json.loads(nb.read_text())["cells"]) if c["cell_type"] == "code"
                if len(names := [l for l in "".join(c["source"]).splitlines() if l.startswith("show_doc(")]) > 1]
     assert not crowded, "one show_doc per cell (only the last one renders):\n" + "\n".join(crowded)

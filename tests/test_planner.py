@@ -1,8 +1,8 @@
 "Planner robustness over many seeds and random models (the notebook 08_planner holds the worked tests)."
 import pytest
 import torch
-from euclid_nb.config import PlannerConfig, make_config
-from euclid_nb.planner import Planner, StubModel, bench_planner
+from euclid_nb.core.config import PlannerConfig, make_config
+from euclid_nb.core.planner import Planner, StubModel, bench_planner
 from euclid_nb.testing import Bandit  # shared with notebook 08_planner
 
 
@@ -57,8 +57,8 @@ def test_bench_planner_runs():
 
 def test_compiled_value_estimate_matches_eager():
     "`planner.compile`: the compiled value estimate gives the eager one's values (up to float reordering), and plans run."
-    from euclid_nb.planner import compiled_estimate_value, estimate_value, StubModel, Planner
-    from euclid_nb.config import PlannerConfig
+    from euclid_nb.core.planner import compiled_estimate_value, estimate_value, StubModel, Planner
+    from euclid_nb.core.config import PlannerConfig
     torch.manual_seed(0)
     model = StubModel(8, 2, hidden=32)
     z, acts = torch.randn(40, 8), torch.rand(3, 40, 2) * 2 - 1
@@ -75,7 +75,7 @@ def test_compiled_value_estimate_matches_eager():
 def test_compile_failure_falls_back_to_eager():
     "A compile that fails (e.g. no C++ compiler) warns once and plans with the eager value estimate, the same plan."
     import torch._dynamo
-    from euclid_nb.planner import estimate_value
+    from euclid_nb.core.planner import estimate_value
     cfg = PlannerConfig(horizon=3, num_samples=16, num_elites=4, iterations=2, compile=True)
     model = StubModel(8, 2, hidden=32)
     z = torch.randn(2, 8)

@@ -19,8 +19,8 @@ def euclid_here(*args):
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     "A smoke-profile TD-MPC run from scratch, a EUCLID pre-training run and its fine-tuning run."
-    from euclid_nb.config import make_config
-    from euclid_nb.train import run
+    from euclid_nb.core.config import make_config
+    from euclid_nb.run.train import run
     d = tmp_path_factory.mktemp("render")
     run(make_config("smoke", method="tdmpc", task="walker_stand"), d / "scratch", progress=False)
     run(make_config("smoke", method="euclid", domain="walker"), d / "pt", mode="pretrain", progress=False)
@@ -37,7 +37,7 @@ def test_cli_renders_a_scratch_run(runs, tmp_path):
     assert (im.n_frames, im.size, im.info["duration"], im.info.get("loop")) == (11, (322, 190), 100, 0)
 
 def test_finetune_run_renders_with_its_head_and_is_deterministic(runs, tmp_path):
-    from euclid_nb.render import render_run, load_run_agent
+    from euclid_nb.run.render import render_run, load_run_agent
     agent, cfg, mode, frame = load_run_agent(runs / "ft")
     chosen = json.loads((runs / "ft" / "head_selection.json").read_text())["chosen_head"]
     assert (mode, cfg.task, frame, agent.head) == ("finetune", "walker_walk", 400, chosen)

@@ -1,13 +1,13 @@
-"`euclid_nb.costs.plan` and tools/run_costs.py --plan: a manifest priced at the wall-clock rates of finished runs, by stage and kind."
+"`euclid_nb.ops.costs.plan` and tools/run_costs.py --plan: a manifest priced at the wall-clock rates of finished runs, by stage and kind."
 import json, subprocess, sys
 from pathlib import Path
 import pandas as pd
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-from euclid_nb.costs import plan
+from euclid_nb.ops.costs import plan
 sys.path.insert(0, str(ROOT / "tools")); from run_costs import by_stage  # the tool's stage sums
-from euclid_nb.testing import fake_finished_run as fake_run  # shared with nbs/17b_costs.ipynb
+from euclid_nb.testing import fake_finished_run as fake_run  # shared with nbs/ops/17d_costs.ipynb
 
 MANIFEST = '''id = "costs"
 profile = "cpu"

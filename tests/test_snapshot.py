@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 import torch
 
-from euclid_nb.snapshot import LEGACY_FORMATS, read_snapshot, finetune_from_snapshot
-from euclid_nb.train import finetune_config
+from euclid_nb.agents.snapshot import LEGACY_FORMATS, read_snapshot, finetune_from_snapshot
+from euclid_nb.run.spec import finetune_config
 
 torch.set_num_threads(1)
 RESULTS = Path(__file__).resolve().parent.parent / "results"

@@ -54,7 +54,7 @@ def test_smoke_manifest_runs_then_skips(tmp_path):
 
 def test_a_run_busy_in_another_process_is_left_to_it(tmp_path):
     "Issue 43: a run whose folder another process holds is not started, failed or blocked: the sweep says so and leaves it and what starts from it."
-    from euclid_nb.rundir import RunLock
+    from euclid_nb.run.rundir import RunLock
     held = tmp_path / "smoke" / "pretrain_walker_disagreement_s0"; held.mkdir(parents=True)
     with RunLock(held):  # as another sweep's run would hold it
         code, out, err = _main(["sweep", str(SMOKE), "--root", str(tmp_path), "--only", "pretrain_*,finetune_*"])

@@ -24,7 +24,7 @@ def ray2():
 
 @needs_ray
 def test_smoke_manifest_on_ray_runs_then_skips(tmp_path, ray2):
-    from euclid_nb.sweep import load_manifest
+    from euclid_nb.ops.manifest import load_manifest
     runs = load_manifest(SMOKE, tmp_path).runs
     t0 = time.time()
     code, out, err = _main(["sweep", str(SMOKE), "--backend", "ray", "--root", str(tmp_path)])

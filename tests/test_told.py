@@ -1,10 +1,10 @@
-"`euclid_nb.told` on CUDA (skipped without a GPU): the update runs, stays on the device, and resumes bit-identically."
+"`euclid_nb.core.told` on CUDA (skipped without a GPU): the update runs, stays on the device, and resumes bit-identically."
 import io
 import pytest
 import torch
-from euclid_nb.buffer import ReplayBuffer
-from euclid_nb.config import make_config
-from euclid_nb.told import TOLD, TOLDLearner
+from euclid_nb.core.buffer import ReplayBuffer
+from euclid_nb.core.config import make_config
+from euclid_nb.core.told import TOLD, TOLDLearner
 
 cuda = pytest.mark.skipif(not torch.cuda.is_available(), reason="needs CUDA")
 

@@ -44,9 +44,18 @@ def directives(src: str) -> dict:
     "The `#| key: value` / `#| key value` lines of a cell: {key: value}."
     return {m.group(1): m.group(2).strip() for l in src.splitlines() if (m := re.match(r"#\|\s*([\w-]+):?(.*)", l))}
 
+NOTEBOOKS = sorted(NBS.rglob("*.ipynb"), key=lambda p: p.name)  # the library's chapters sit in nbs/<subpackage>/; one order
+BY_STEM = {p.stem: p for p in NOTEBOOKS}
+
+def linked(nb: Path, target: str) -> Path | None:
+    "The notebook that a link `target` (relative to `nb`'s folder, without .ipynb) names, if it exists."
+    p = (nb.parent / f"{target}.ipynb").resolve()
+    return p if p.exists() else None
+
 def stage(nb: Path) -> tuple[dict, str]:
     "The notebook as the site shows it, and its title (first `# ` heading)."
     d = json.loads(nb.read_text())
+    up = "../" * len(nb.relative_to(NBS).parts)  # from the notebook's folder to the repository root
     cells, title = [], page_name(nb)
     for c in d["cells"]:
         src = "".join(c["source"])
@@ -54,16 +63,16 @@ def stage(nb: Path) -> tuple[dict, str]:
         if c["cell_type"] == "markdown":
             m = re.match(r"#\s+(.+)", src)
             if m and title == page_name(nb): title = m.group(1).strip()
-            src = src.replace("](../figures/", "](figures/").replace('src="../figures/', 'src="figures/')
+            src = src.replace(f"]({up}figures/", "](figures/").replace(f'src="{up}figures/', 'src="figures/')  # the site is flat
             # a link to another notebook (`[the study](30_walker_cpubench.ipynb#rq4)`, right in Jupyter and on GitHub)
             # goes to that notebook's page
-            src = re.sub(r"\]\((\d+[a-z]?_\w+)\.ipynb(#[^)\s]*)?\)",
-                         lambda m: f"]({page_name(Path(m.group(1)))}.html{m.group(2) or ''})"
-                         if (NBS / f"{m.group(1)}.ipynb").exists() else m.group(0), src)
+            src = re.sub(r"\]\(((?:\.\./|\w+/)*\d+[a-z]?_\w+)\.ipynb(#[^)\s]*)?\)",
+                         lambda m: f"]({page_name(linked(nb, m.group(1)))}.html{m.group(2) or ''})"
+                         if linked(nb, m.group(1)) else m.group(0), src)
             parts = src.split("```")  # outside code fences, a notebook named in code (`06_diversity`) links to its page
             parts[::2] = [re.sub(r"(?<![\[\w])`(\d+[a-z]?_\w+)`(?!\]|\()",
-                                 lambda m: f"[`{m.group(1)}`]({page_name(Path(m.group(1)))}.html)"
-                                 if (NBS / f"{m.group(1)}.ipynb").exists() else m.group(0), t) for t in parts[::2]]
+                                 lambda m: f"[`{m.group(1)}`]({page_name(BY_STEM[m.group(1)])}.html)"
+                                 if m.group(1) in BY_STEM else m.group(0), t) for t in parts[::2]]
             c["source"] = "```".join(parts)
         elif c["cell_type"] == "code":
             f = directives(src)
@@ -102,9 +111,11 @@ def as_markdown(d: dict) -> str:
     return "\n\n".join(x for x in out if x) + "\n"
 
 pages = {"index": None}
-nav = {"Library": [], "Experiments": []}
+SECTIONS = {"core": "The method (core)", "agents": "Agents", "run": "Runs", "analysis": "Analysis", "ops": "Operations (ops)"}
+nav = {"Guide": [], **{v: [] for v in SECTIONS.values()}, "Experiments": []}  # the nav shows the package's layers
 twins = {}
-for nb in sorted(NBS.glob("*.ipynb")):
+assert len({page_name(nb) for nb in NOTEBOOKS}) == len(NOTEBOOKS), "two notebooks would make one page"
+for nb in NOTEBOOKS:
     d, title = stage(nb)
     name = page_name(nb)
     if name == "index":
@@ -119,7 +130,9 @@ for nb in sorted(NBS.glob("*.ipynb")):
     if name == "index": continue
     title = re.sub(r"^(Experiment|Appendix|Diagnostics): ", "", re.sub(r"[`*]", "", title))  # its nav section says so
     label = f"{num.group(1)} {title[0].upper()}{title[1:]}" if num else title
-    (nav["Experiments"] if num and int(re.match(r"\d+", num.group(1))[0]) >= 20 else nav["Library"]).append({label: f"{name}.ipynb"})  # 20 on: experiments
+    sub = nb.relative_to(NBS).parts[:-1]
+    section = SECTIONS[sub[0]] if sub else "Experiments" if num and int(re.match(r"\d+", num.group(1))[0]) >= 20 else "Guide"  # 20 on: experiments
+    nav[section].append({label: f"{name}.ipynb"})
 for f in ("about.md", "extra.css"): shutil.copy(ROOT / "docs" / f, DOCS / f)
 shutil.rmtree(SRC / "overrides", ignore_errors=True); shutil.copytree(ROOT / "docs" / "overrides", SRC / "overrides")
 if (NBS / "llms.txt").exists(): shutil.copy(NBS / "llms.txt", DOCS / "llms.txt")

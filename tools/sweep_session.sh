@@ -39,11 +39,16 @@ PYTHONPATH="$code" MUJOCO_GL=${MUJOCO_GL:-egl} nohup "$here/.venv/bin/python" -m
 sweep_pid=$!
 echo "sweep_session: sweep pid $sweep_pid (log $logs/sweep.log)"
 cd "$here"
-nohup bash tools/commit_runs.sh "$exp" >> "$logs/commit.log" 2>&1 < /dev/null &
+# the commit loop and the tidy-up run from the frozen copy too (its scripts and its euclid_nb; PYTHONSAFEPATH: not the
+# checkout that is their working folder), so that edits and
+# exports in this checkout during the session (a module moved, a script rewritten) cannot break them
+frozen() { RESULTS_REPO="$here" PYTHONPATH="$code" PYTHONSAFEPATH=1 PYTHON="$here/.venv/bin/python" bash "$code/tools/$1" "${@:2}"; }
+export -f frozen; export here code
+nohup bash -c 'frozen commit_runs.sh "$1"' _ "$exp" >> "$logs/commit.log" 2>&1 < /dev/null &
 commit_pid=$!
 echo "sweep_session: commits pid $commit_pid (log $logs/commit.log)"
 # when the sweep ends: stop the commit loop, commit what finished last, remove the start-ups that kept nothing
 nohup bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 10; done; kill "$2" 2>/dev/null || true
-  bash tools/commit_runs.sh "$3" --once; bash tools/tidy_runs.sh "$3"; echo "$(date +%T) sweep ended; committed and tidied"' \
+  frozen commit_runs.sh "$3" --once; frozen tidy_runs.sh "$3"; echo "$(date +%T) sweep ended; committed and tidied"' \
   _ "$sweep_pid" "$commit_pid" "$exp" >> "$logs/commit.log" 2>&1 < /dev/null &
 echo "sweep_session: after the sweep, pid $! commits its last runs and runs tools/tidy_runs.sh $exp"

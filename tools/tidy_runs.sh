@@ -6,7 +6,7 @@
 # Never a tracked file, nor a folder whose run is going (another process holds its .lock).
 #   bash tools/tidy_runs.sh walker_cpubench            # --dry-run: only say what it would remove
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "${RESULTS_REPO:-$(dirname "$0")/..}"  # RESULTS_REPO: the checkout whose results/ it works on, when this copy is a frozen worktree (tools/sweep_session.sh)
 exp=${1:?usage: tidy_runs.sh EXPERIMENT [--dry-run]}
 dry=${2:-}
 [ -z "$dry" ] || [ "$dry" = --dry-run ] || { echo "tidy_runs: $dry: the only option is --dry-run" >&2; exit 2; }

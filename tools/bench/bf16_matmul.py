@@ -2,15 +2,15 @@
 
     OMP_NUM_THREADS=1 python tools/bench/bf16_matmul.py [THREADS] [--json OUT]
 
-Prints this machine (`euclid_nb.rundir.machine_info`: CPU model, bf16 units, torch's CPU capability) and, for fp32 and
+Prints this machine (`euclid_nb.run.rundir.machine_info`: CPU model, bf16 units, torch's CPU capability) and, for fp32 and
 bf16, the GFLOP/s of a (1280, 256) x (256, 256) product (batch 256 x horizon 5 rows, width 256) and the milliseconds of
 a 256-wide linear layer's forward and backward on those rows, the bf16 one under `torch.autocast` as the updates run it.
 On a CPU with AMX-BF16 or AVX512-BF16 bf16 is the faster; without them torch emulates bf16 and it is many times slower,
-which is why `precision=auto` picks fp32 there and `euclid sweep` holds runs that ask for bf16 (nbs/03_nets, 17_sweep).
+which is why `precision=auto` picks fp32 there and `euclid sweep` holds runs that ask for bf16 (nbs/core/03_nets, ops/17a_pool).
 """
 import json, sys, time
 import torch
-from euclid_nb.rundir import machine_info
+from euclid_nb.run.rundir import machine_info
 
 def per_call_s(f, min_s=1.0) -> float:
     for _ in range(3): f()

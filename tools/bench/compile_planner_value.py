@@ -5,9 +5,9 @@
 # eager and the compiled planner (two rounds each) and of TD-MPC's code (its src/ fetched to TDMPC_DIR; never copied).
 # Stored outputs: results/bench/planner_compile_cpu_{1thread,2threads}_*.json (with planner.terminal_noise=false).
 import json, sys, time, torch
-from euclid_nb.bench import _rate, tdmpc_code_rates
-from euclid_nb.config import make_config
-from euclid_nb.agent import Agent
+from euclid_nb.ops.bench import _rate, tdmpc_code_rates
+from euclid_nb.core.config import make_config
+from euclid_nb.agents.euclid import Agent
 torch.set_num_threads(int(sys.argv[1]))
 ref_dir = sys.argv[2] if len(sys.argv) > 2 and "=" not in sys.argv[2] else None
 sets = [a for a in sys.argv[2:] if "=" in a]

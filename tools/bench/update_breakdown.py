@@ -11,9 +11,9 @@ codes share, which no rewrite of ours can remove.
 import argparse, json, sys, time
 import torch
 from torch.profiler import profile, ProfilerActivity
-from euclid_nb.bench import _random_buffer, tdmpc_code_agent, TDMPC_PAST_SCHEDULES
-from euclid_nb.config import make_config
-from euclid_nb.agent import Agent
+from euclid_nb.ops.bench import _random_buffer, tdmpc_code_agent, TDMPC_PAST_SCHEDULES
+from euclid_nb.core.config import make_config
+from euclid_nb.agents.euclid import Agent
 
 FAMILIES = {"matmul": ("aten::addmm", "aten::mm", "aten::bmm", "aten::baddbmm", "aten::_addmm_activation"),
             "elu": ("aten::elu", "aten::elu_backward"),

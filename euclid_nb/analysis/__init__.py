@@ -1,0 +1,1 @@
+"Reading a store of runs: results and learning curves, intervals and verdicts (stats), rliable aggregates over tasks."
