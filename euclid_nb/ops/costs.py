@@ -12,24 +12,38 @@ import pandas as pd
 from ..core.config import ConfigError, make_config  # euclid_nb.core.envs (dm_control) is imported where it is used
 
 # %% auto #0
-__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
-           'learning_start', 'machine_name', 'this_machine', 'kept_sittings', 'run_machine', 'sitting_rates',
-           'speed_now', 'rates', 'deadline_rates', 'price', 'speed_ratios', 'speed_factor', 'speed_factors',
-           'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left', 'seconds_left',
-           'seconds_to_checkpoint', 'plan']
+__all__ = ['KIND', 'frames_per_step', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate',
+           'eval_rate', 'learning_start', 'machine_name', 'this_machine', 'kept_sittings', 'run_machine',
+           'sitting_rates', 'speed_now', 'rates', 'deadline_rates', 'price', 'speed_ratios', 'speed_factor',
+           'speed_factors', 'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left',
+           'seconds_left', 'seconds_to_checkpoint', 'plan']
 
 # %% ../../nbs/ops/17d_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
 
+def frames_per_step(method: str, # euclid, tdmpc or ddpg
+                    domain: str, # walker, quadruped, jaco, humanoid
+                    configured: int = 0, # `env.action_repeat` (0: the agent's default)
+                   ) -> int:
+    "Environment frames per agent step: `env.action_repeat`, or the agent's default (URLB's DDPG acts on every frame, EUCLID and TD-MPC repeat per domain)."
+    from euclid_nb.core.envs import DEFAULT_ACTION_REPEAT
+    return int(configured) if configured else 1 if method == "ddpg" else DEFAULT_ACTION_REPEAT.get(domain, 2)
+
+def _domain(cfg: dict) -> str:
+    "The domain of a config (or a manifest run's values): '' when it names neither a domain nor a known task (then 2 frames a step, 1 for DDPG)."
+    from euclid_nb.core.envs import TASKS, domain_of
+    return cfg.get("domain") or (domain_of(cfg["task"]) if cfg.get("task") in TASKS else "")
+
 def run_kind(cfg: dict) -> dict:
-    "The settings that decide a run's speed, from its `config.json` (a dict)."
+    "The settings that decide a run's speed, from its `config.json` (a dict), and its frames per agent step (`repeat`: not part of the kind)."
     m, t = cfg.get("model") or {}, cfg.get("train") or {}
     mode = cfg.get("mode", "?")
     return {"method": cfg["method"], "mode": mode,
             "explore": "" if mode == "scratch" else (cfg.get("explore") or {}).get("method", ""),
             "heads": m.get("num_heads", 1) if cfg["method"] == "euclid" else "-", "separate": m.get("shared_backbone") is False,
             "profile": cfg.get("profile", "?"), "precision": t.get("precision", "fp32"),
-            "compile": bool((cfg.get("planner") or {}).get("compile"))}
+            "compile": bool((cfg.get("planner") or {}).get("compile")),
+            "repeat": frames_per_step(cfg["method"], _domain(cfg), (cfg.get("env") or {}).get("action_repeat", 0))}
 
 def spec_config(spec: dict, # a manifest run's values (`Run.spec`): command, agent, profile, set ...
                 sets: list | None = None, # `key=value` overrides in place of the run's own `set` (its pre-training's, say)
@@ -46,9 +60,12 @@ def spec_kind(spec: dict, # a manifest run's values (`Run.spec`): command, agent
     own = spec_config(spec)
     model = spec_config(spec, (parent or spec).get("set")).model  # a fine-tuning's model is its pre-training's
     method = own.method
+    env = spec_config(spec, (parent or spec).get("set")).env  # a fine-tuning's env settings are its pre-training's too
+    domain = _domain(spec)  # a manifest's run names its domain or its task, as a config does
     return {"method": method, "mode": mode, "explore": "" if mode == "scratch" else spec.get("explore") or "disagreement",
             "heads": model.num_heads if method == "euclid" else "-", "separate": not model.shared_backbone,
-            "profile": own.profile, "precision": own.train.precision, "compile": bool(own.planner.compile)}
+            "profile": own.profile, "precision": own.train.precision, "compile": bool(own.planner.compile),
+            "repeat": frames_per_step(method, domain, env.action_repeat)}
 
 # %% ../../nbs/ops/17d_costs.ipynb #1fe7d4b0
 def wall_seconds(d: Path) -> float | None:
@@ -182,12 +199,13 @@ def rates(root="results", # a run store: every folder below it with a done.json 
         s = _sittings(d)  # read once, for the run's machine and its sittings' pace
         rows.append({**run_kind(cfg), "threads": n, "wall_fps": rate, "finished": done, "machine": run_machine(d, s), "episode_fps": ep})
         if here is not None: sits += [{**run_kind(cfg), **row} for row in sitting_rates(d, s).to_dict("records")]
-    out = pd.DataFrame(rows, columns=[*KIND, "threads", "wall_fps", "finished", "machine", "episode_fps"])
+    out = pd.DataFrame(rows, columns=[*KIND, "repeat", "threads", "wall_fps", "finished", "machine", "episode_fps"])
     if here is not None:
         out["here"] = out.machine == here
-        kind_fps = out[out.finished.astype(bool)].groupby(KIND, sort=False).episode_fps.median()  # a sitting's pace against its kind's
-        s = pd.DataFrame(sits, columns=[*KIND, "started", "machine", "episodes", "fps"])
-        s["kind_fps"] = [kind_fps.get(k, math.nan) for k in s[KIND].itertuples(index=False, name=None)]
+        done = out[out.finished.astype(bool)]  # a sitting's pace against its kind's, per agent step (a kind spans domains)
+        kind_sps = (done.episode_fps / done.repeat).groupby([done[k] for k in KIND], sort=False).median()
+        s = pd.DataFrame(sits, columns=[*KIND, "repeat", "started", "machine", "episodes", "fps"])
+        s["kind_fps"] = [kind_sps.get(k, math.nan) * n for k, n in zip(s[KIND].itertuples(index=False, name=None), s.repeat)]
         out.attrs["speed_now"], out.attrs["hours"] = speed_now(s, here, hours, now), hours
     return out
 
@@ -204,18 +222,21 @@ def deadline_rates(root, threads: int, here):
 def price(r: pd.DataFrame, # from `rates`
           kind: dict, # from `spec_kind`
          ) -> tuple[float, str]:
-    "(median frames/s, where it comes from) for runs of `kind`: its finished runs, else its started ones, else the nearest finished kind; nan if none."
+    "(median frames/s, where it comes from) for runs of `kind`: its finished runs, else its started ones, else the nearest finished kind; nan if none. Per agent step: a run of another action repeat counts at its frames/s over its `repeat`, times `kind`'s."
     done = r[r.finished.astype(bool)] if "finished" in r else r
     same = lambda r, *keys: r[np.logical_and.reduce([r[c] == kind[c] for c in keys])] if len(r) else r
     base, kind_keys = ("profile", "precision", "compile"), ("method", "mode", "explore", "heads", "separate")
     runs = lambda n: f"{n} run{'s' * (n != 1)}"
+    def fps(use) -> float:  # the median rate per agent step, in `kind`'s frames
+        if "repeat" not in use or "repeat" not in kind: return float(use.wall_fps.median())
+        return float((use.wall_fps / use.repeat).median() * kind["repeat"])
     def at(use, how, note=""):  # all of `use` at this machine's speed now; else its runs among `use`, else all of them at its speed
         speeds, whose = r.attrs.get("speed_now") or {}, f"{kind['precision']} {kind['method']}"
         if now := speeds.get(whose) or speeds.get(whose := kind["precision"]):  # the method's own sittings first
-            return (float(use.wall_fps.median()) * now[0], f"{how} ({runs(len(use))}{note}) x {now[0]:.2f}, this machine's "
+            return (fps(use) * now[0], f"{how} ({runs(len(use))}{note}) x {now[0]:.2f}, this machine's "
                     f"speed now ({whose} sittings of the last {r.attrs['hours']:g} h: {now[1]})")
-        if "here" in use and len(mine := use[use.here.astype(bool)]): return float(mine.wall_fps.median()), f"{how}, this machine ({runs(len(mine))}{note})"
-        rate, how = float(use.wall_fps.median()), f"{how} ({runs(len(use))}{note})"
+        if "here" in use and len(mine := use[use.here.astype(bool)]): return fps(mine), f"{how}, this machine ({runs(len(mine))}{note})"
+        rate, how = fps(use), f"{how} ({runs(len(use))}{note})"
         if not (f := speed_factor(r, kind["method"], kind["mode"], precision=kind["precision"])): return rate, how
         return rate * f[0], f"{how} x {f[0]:.2f}, this machine's speed{f' for {f[2]}' if f[2] else ''} ({runs(f[1])})"
     if len(use := same(done, *base, *kind_keys)): return at(use, "same kind")
@@ -235,8 +256,9 @@ def speed_ratios(r: pd.DataFrame, # from `rates` with `here`
     if "here" not in r or not len(r): return pd.DataFrame(columns=cols)
     done = r[r.finished.astype(bool)] if "finished" in r else r
     here = done.here.astype(bool)
-    elsewhere = done[~here].groupby(KIND, sort=False).wall_fps.median()  # heads: 1, 4 or '-' (no order)
-    return pd.DataFrame([(row.method, row.mode, row.precision, row.wall_fps / elsewhere[k]) for row in done[here].itertuples()
+    sps = done.wall_fps / done.repeat if "repeat" in done else done.wall_fps  # per agent step: a kind spans domains
+    elsewhere = sps[~here].groupby([done[~here][c] for c in KIND], sort=False).median()  # heads: 1, 4 or '-' (no order)
+    return pd.DataFrame([(row.method, row.mode, row.precision, sps[i] / elsewhere[k]) for i, row in zip(done[here].index, done[here].itertuples())
                          if (k := tuple(getattr(row, c) for c in KIND)) in elsewhere.index], columns=cols)
 
 def speed_factor(r: pd.DataFrame, # from `rates` with `here`
