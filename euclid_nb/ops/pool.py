@@ -142,7 +142,7 @@ class Pool:
         "False (held, and never a head start) for a run that asks for bf16 where bf16 is emulated: there it runs many times slower than fp32."
         if not (self.checks_bf16 and asks_bf16(r)): return True
         if self.no_bf16 is None:
-            from .nets import bf16_emulated  # torch only when a run asks for bf16
+            from euclid_nb.core.nets import bf16_emulated  # torch only when a run asks for bf16
             import torch
             self.no_bf16 = bf16_emulated("cuda" if torch.cuda.is_available() else "cpu")
         if not self.no_bf16: return True
