@@ -64,3 +64,17 @@ def test_the_parser_resolves_relative_imports():
     "The checks read real imports: `from ..core.envs import` in run/train.py is an edge to core.envs (a parser that saw none would pass everything)."
     assert layer("cli") > layer("ops") > layer("analysis") > layer("run") > layer("testing") > layer("agents") > layer("core")
     assert any(b == "core.envs" for a, b, _, _ in imports(modules()) if a == "run.train")  # the parser resolves `from ..core.envs import`
+
+def test_every_own_import_names_a_module():
+    "A relative or `euclid_nb.` import, at module level or inside a function, names a module that exists (a lazy import of a moved module fails only when it runs)."
+    mods, bad = modules(), []
+    for m, p in mods.items():
+        for node in ast.walk(ast.parse(p.read_text())):
+            if not isinstance(node, ast.ImportFrom): continue
+            if node.level: base = ".".join(m.split(".")[:len(m.split(".")) - node.level] + ([node.module] if node.module else []))
+            elif (node.module or "").startswith("euclid_nb."): base = node.module[len("euclid_nb."):]
+            else: continue
+            packages = {x.rsplit(".", 1)[0] for x in mods if "." in x} | {""}
+            if base not in mods and not (base in packages and all(f"{base}.{a.name}".lstrip(".") in mods for a in node.names)):
+                bad.append(f"{m}: from {'.' * node.level}{node.module or ''} import {', '.join(a.name for a in node.names)}")
+    assert not bad, "imports of modules that do not exist:\n" + "\n".join(bad)
