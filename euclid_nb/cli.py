@@ -86,9 +86,12 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--grace", default=None, metavar="DURATION", help="with --deadline: a run that its own rate says ends within DURATION after WHEN "
                    "(10m, 90s) goes on to its end instead of stopping at WHEN; nothing starts after WHEN, and what runs at WHEN + DURATION stops")
     w.add_argument("--adopt", action="store_true", help="stamp the manifest's id into its existing runs made before manifests (config.json without one), where they match it; run nothing")
-    d = sub.add_parser("demo", help="the README's main job: a small EUCLID vs TD-MPC comparison on walker (CPU, ~20 min)")
-    d.add_argument("--out", default="runs/demo", help="where the demo's runs and figure go (default runs/demo)")
-    d.add_argument("--seeds", type=_positive_int, default=1, help="seeds 0..N-1 (default 1)")
+    d = sub.add_parser("demo", help="the README's main job: a tour of EUCLID from a committed walker snapshot (CPU, ~11 min); "
+                       "--from-scratch: a small pre-training and fine-tuning of its own (~36 min)")
+    d.add_argument("--from-scratch", action="store_true", help="pre-train and fine-tune a small EUCLID here, against TD-MPC from scratch")
+    d.add_argument("--out", default=None, help="where the runs and figure go (default runs/tour; with --from-scratch runs/demo)")
+    d.add_argument("--snapshot", default=None, help="the tour's pre-training snapshot (default: the committed walker study's, 100k frames)")
+    d.add_argument("--seeds", type=_positive_int, default=None, help="with --from-scratch: seeds 0..N-1 (default 1)")
     d.add_argument("--profile", default="cpu", help=f"network and planner sizes: one of {', '.join(PROFILES)} (default cpu)")
     d.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     d.add_argument("--no-progress", action="store_true")
@@ -134,7 +137,13 @@ def _command(args):
     if args.command == "demo":
         from euclid_nb.ops.demo import run_demo
         check_overrides(args.overrides, {**IDENTITY_FLAGS, "seed": "--seeds (seeds 0..N-1)"})
-        run_demo(out=args.out, seeds=args.seeds, overrides=args.overrides, profile=args.profile, progress=not args.no_progress); return
+        if not args.from_scratch:
+            from euclid_nb.ops.demo import run_tour
+            if args.seeds is not None: raise ConfigError("--seeds: only with --from-scratch (the tour is one seed from one snapshot)")
+            run_tour(out=args.out or "runs/tour", snapshot=args.snapshot, overrides=args.overrides, profile=args.profile); return
+        if args.snapshot: raise ConfigError("--snapshot: only for the tour (--from-scratch makes its own)")
+        run_demo(out=args.out or "runs/demo", seeds=args.seeds or 1, overrides=args.overrides, profile=args.profile,
+                 progress=not args.no_progress); return
     if args.command == "render":
         from euclid_nb.run.render import render_run
         print(f"done: {render_run(args.run_dir, out=args.out, episode_frames=args.episode_frames, seed=args.seed)}"); return

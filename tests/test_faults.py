@@ -1,9 +1,10 @@
 """Fault injection: runs killed at exact points resume (or restart) to exactly the uninterrupted run; one process per
 run folder; every bad input is a clear message and a non-zero exit, never a traceback. Smoke profile throughout."""
-import csv, io, json, os, shutil, signal, subprocess, sys, time
+import csv, io, json, os, re, shutil, signal, subprocess, sys, time
 from pathlib import Path
 import pytest, torch
 from forked import run_euclid
+from euclid_nb.run.rundir import held_by
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV = {**os.environ, "OMP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
@@ -162,24 +163,46 @@ def test_a_finished_runs_damaged_logs_are_restored_or_reported(baseline, tmp_pat
         r = euclid(SCRATCH, out, check=False)
         assert r.returncode == 2 and "done.json is damaged" in r.stderr and "Traceback" not in r.stderr, r.stderr
 
-def test_demo_on_a_fresh_clone_gets_past_its_first_episode(tmp_path):
+def _fresh_clone(tmp_path):
     clone = tmp_path / "clone"
     r = subprocess.run(["git", "clone", "-q", "--depth", "1", f"file://{ROOT}", str(clone)], capture_output=True, text=True)
     if r.returncode: pytest.skip(f"not a git checkout: {r.stderr.strip()}")
-    train_csv = clone / "runs" / "demo" / "pretrain_walker_s0" / "train.csv"
+    return clone
+
+def _start_then_stop(argv, cwd, ready, opening, timeout=240):
+    "Start `euclid argv`, wait until `ready(pid)`, stop it by SIGINT then (a second start) by SIGTERM; each says how to resume."
     for sig, code in ((signal.SIGINT, 130), (signal.SIGTERM, 143)):  # the second start finds the first's leftovers
-        p = subprocess.Popen([*EUCLID, "demo", "--no-progress", "--set", "env.episode_frames=40"],  # the clone's code (cwd first)
-                             cwd=clone, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
-        lock, t0 = train_csv.parent / ".lock", time.time()
-        def owns():  # this process holds the folder and has written its first episode's row
-            return (lock.exists() and lock.read_text().strip() == str(p.pid) and train_csv.exists()
-                    and train_csv.stat().st_mtime >= lock.stat().st_mtime and len(table(train_csv)) >= 1)
-        while p.poll() is None and not owns() and time.time() - t0 < 240: time.sleep(0.1)
+        p = subprocess.Popen([*EUCLID, *argv], cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+        t0 = time.time()
+        while p.poll() is None and not ready(p.pid) and time.time() - t0 < timeout: time.sleep(0.1)
         assert p.poll() is None, p.communicate()[1]
         p.send_signal(sig); said, err = p.communicate(timeout=120)
         assert p.returncode == code and "rerun the same command to resume" in err and "Traceback" not in err, err
-        opening = f"euclid demo: {'resuming, ' if sig == signal.SIGTERM else ''}into {(clone / 'runs' / 'demo').resolve()}: "
-        assert said.startswith(opening), said  # what runs, where and how long, before the first silent minutes (issue 43)
+        assert said.startswith(opening(sig)), said  # what runs, where and how long, before the first silent minutes (issue 43)
+
+def test_demo_from_scratch_on_a_fresh_clone_gets_past_its_first_episode(tmp_path):
+    clone = _fresh_clone(tmp_path)
+    train_csv = clone / "runs" / "demo" / "pretrain_walker_s0" / "train.csv"
+    lock = train_csv.parent / ".lock"
+    def owns(pid):  # this process holds the folder and has written its first episode's row
+        return (lock.exists() and lock.read_text().strip() == str(pid) and train_csv.exists()
+                and train_csv.stat().st_mtime >= lock.stat().st_mtime and len(table(train_csv)) >= 1)
+    _start_then_stop(["demo", "--from-scratch", "--no-progress", "--set", "env.episode_frames=40"], clone, owns,
+                     lambda sig: f"euclid demo: {'resuming, ' if sig == signal.SIGTERM else ''}into {(clone / 'runs' / 'demo').resolve()}: ")
+
+def test_the_tour_on_a_fresh_clone_starts_from_the_committed_snapshot_and_stops_its_runs(tmp_path):
+    "Issue 43: `euclid demo` is a tour from a committed snapshot; a Ctrl-C stops its two runs too, and the same command resumes."
+    clone = _fresh_clone(tmp_path)
+    tour = clone / "runs" / "tour"
+    logs = [tour / "finetune_walker_walk_s0.log", tour / "tdmpc_no-schedules_walker_walk_s0.log"]
+    def both_past_an_episode(pid):
+        return all(f.exists() and re.search(r"frame \d+ episode", f.read_text()) for f in logs)
+    _start_then_stop(["demo", "--set", "env.episode_frames=40"], clone, both_past_an_episode,
+                     lambda sig: f"euclid demo: {'resuming, ' if sig == signal.SIGTERM else ''}into {tour.resolve()}: a tour of EUCLID ")
+    for f in logs:  # each run was stopped with the tour, at its last checkpoint, and no process holds its folder
+        assert "terminated at frame" in f.read_text(), f.read_text()[-500:]
+        assert not (f.with_suffix("") / ".lock").exists() or held_by(f.with_suffix("")) is None
+    assert (tour / "inspect.json").exists()
 
 # -- bad input: exit status and message, in-process (a traceback would fail the test as an exception)
 from euclid_nb.cli import main
@@ -271,6 +294,9 @@ def test_foreign_checkpoint_and_damaged_config(capsys, tmp_path, baseline):
 
 @pytest.mark.parametrize("argv,phrase", [
     (["demo", "--seeds", "0"], "--seeds: must be an int > 0"),
+    (["demo", "--seeds", "2"], "--seeds: only with --from-scratch"),
+    (["demo", "--from-scratch", "--snapshot", "x.pt"], "--snapshot: only for the tour"),
+    (["demo", "--snapshot", "missing.pt", "--out", "/tmp/never_made_tour"], "the tour starts from the snapshot missing.pt, which is not there"),
     (["bench", "--seconds", "-1"], "--seconds: must be a finite number > 0"),
     (["zero-shot", "--snapshot", "x.pt", "--episodes", "0", "--out", "z"], "--episodes: must be an int > 0"),
     (["bench", "envs", "--against", "/tmp"], "bench envs times the simulator only"),  # was silently ignored

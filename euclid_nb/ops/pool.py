@@ -19,7 +19,7 @@ from .costs import (episode_rate, eval_rate, frames_left, learning_start, frames
 
 # %% auto #0
 __all__ = ['threads_per_run', 'recorded_threads', 'run_done', 'finished_here', 'command', 'format_duration', 'start_process',
-           'asks_bf16', 'Pool']
+           'end_process', 'asks_bf16', 'Pool']
 
 # %% ../../nbs/ops/17a_pool.ipynb #3cb1672e
 def threads_per_run(workers: int, # runs at a time
@@ -68,7 +68,7 @@ def start_process(argv: list, threads: int, log) -> subprocess.Popen:
                             stdin=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": str(max(threads, 1))},
                             start_new_session=True, preexec_fn=_die_with_parent)
 
-def _end(p, sig=None):
+def end_process(p, sig=None):
     "Send `sig` (if any) to a run's process and wait for it to end (SIGKILL after 60 s)."
     if sig is not None: p.send_signal(sig)
     try: p.wait(timeout=60)
@@ -271,7 +271,7 @@ class Pool:
                 return False
         self.waiting = None; self.filling.discard(name)
         p, log, t0, hs = self.procs.pop(name)
-        _end(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); self.to_ckpt.pop(name, None); queue.insert(0, hs)
+        end_process(p, signal.SIGTERM); log.close(); self.tries[name] -= 1; self.need.pop(name, None); self.to_ckpt.pop(name, None); queue.insert(0, hs)
         self.say(f"pause  {name}: its slot goes to a run that fits; " +
                  ("it keeps the tasks it finished" if kept is None else f"it resumes from its checkpoint at frame {kept}" if kept else
                   "it had no checkpoint yet and starts again from frame 0"))
@@ -283,7 +283,7 @@ class Pool:
         for name in names: self.procs[name][0].send_signal(sig)
         for name in names:
             p, log, t0, r = self.procs.pop(name)
-            _end(p); log.close(); self.say(f"stopped {name} ({_why(p.returncode)}); the next sweep resumes it")
+            end_process(p); log.close(); self.say(f"stopped {name} ({_why(p.returncode)}); the next sweep resumes it")
 
     def ends_in_grace(self, r: Run) -> bool:
         "At the deadline: `r` is no head start, and its own rate says it ends within `grace_s` (+10% and `margin_s`)."
