@@ -26,7 +26,7 @@ REPO = Path(euclid_nb.__file__).resolve().parents[1]  # the checkout (an editabl
 TOUR_SNAPSHOT = "results/walker_rerun/pretrain_walker_disagreement_s0/snapshot_100000.pt"  # in REPO: 100k PT frames, cpu profile
 TOUR_STUDY = "results/walker_rerun"  # the study the snapshot comes from: its fine-tuning runs end the tour
 TOUR_TASK = "walker_walk"
-TOUR_FINETUNE_FRAMES = 6_000  # the first 4k are the four head-selection episodes, then 2k frames of updates
+TOUR_FINETUNE_FRAMES = 5_000  # the first 4k are the four head-selection episodes (no update), then one episode of updates
 TOUR_TIME = "about 11 min"  # measured on this project's 2-core CPU (`README.md` says when)
 
 def tour_runs(snapshot, # the pre-training snapshot to fine-tune
@@ -35,7 +35,7 @@ def tour_runs(snapshot, # the pre-training snapshot to fine-tune
               frames: int = TOUR_FINETUNE_FRAMES, # fine-tuning (and from-scratch) frames
               profile: str = "cpu",
               seed: int = 0,
-              eval_every_frames: int = 1000, eval_episodes: int = 2, # a curve with a point per 1k frames
+              eval_every_frames: int = 1000, eval_episodes: int = 1, # a curve with a point per 1k frames (one episode: a tour, not a measurement)
               overrides=(), # more `section.key=value` for both runs
              ) -> dict:
     "The tour's two runs, label -> (run folder, `euclid` arguments): EUCLID fine-tuned from `snapshot`, TD-MPC with its settings from scratch."
