@@ -18,8 +18,8 @@ from .pool import start_process, end_process, format_duration
 
 # %% auto #0
 __all__ = ['REPO', 'TOUR_SNAPSHOT', 'TOUR_STUDY', 'TOUR_TASK', 'TOUR_FINETUNE_FRAMES', 'TOUR_TIME', 'DEMO_TASK',
-           'DEMO_PRETRAIN_FRAMES', 'DEMO_FINETUNE_FRAMES', 'tour_runs', 'follow_runs', 'tour_figure', 'run_tour',
-           'run_demo']
+           'DEMO_PRETRAIN_FRAMES', 'DEMO_FINETUNE_FRAMES', 'tour_runs', 'follow_runs', 'study_runs', 'tour_figure',
+           'run_tour', 'run_demo']
 
 # %% ../../nbs/ops/16_demo.ipynb #b93118b6
 REPO = Path(euclid_nb.__file__).resolve().parents[1]  # the checkout (an editable install): the committed snapshot and study
@@ -27,7 +27,7 @@ TOUR_SNAPSHOT = "results/walker_rerun/pretrain_walker_disagreement_s0/snapshot_1
 TOUR_STUDY = "results/walker_rerun"  # the study the snapshot comes from: its fine-tuning runs end the tour
 TOUR_TASK = "walker_walk"
 TOUR_FINETUNE_FRAMES = 5_000  # the first 4k are the four head-selection episodes (no update), then one episode of updates
-TOUR_TIME = "about 11 min"  # measured on this project's 2-core CPU (`README.md` says when)
+TOUR_TIME = "8 min 52 s"  # `euclid demo` on a fresh clone, this project's 2-core CPU (AMD EPYC), quiet, 2026-12-24
 
 def tour_runs(snapshot, # the pre-training snapshot to fine-tune
               out="runs/tour", # the run folders go here
@@ -74,16 +74,21 @@ def follow_runs(runs: dict, # label -> (run folder, `euclid` arguments), from `t
     return {label: p[0].returncode for label, p in procs.items()}
 
 # %% ../../nbs/ops/16_demo.ipynb #ee4b9e73
+def study_runs(study, # a study folder (None: none)
+               task: str) -> pd.DataFrame:
+    "The evaluations of the study's finished runs on `task` (empty when there are none yet)."
+    if study is None or not Path(study).is_dir(): return pd.DataFrame()
+    df = load_runs(study, task=task)
+    return df[df.run.map(lambda r: finished(r) is not None)] if len(df) else df
+
 def tour_figure(out, # the tour's folder (its two runs)
                 task: str, # the tour's task
                 study=None, # a study folder whose finished runs on `task` are drawn beside the tour's (None: the tour's only)
                 path=None, # save the figure here (PNG)
                ):
-    "The tour's two curves (one seed, a few thousand frames) beside the study's finished runs on the same task, 95% intervals over seeds."
+    "The tour's two curves and each head's zero-shot return, beside the study's finished runs on the same task (95% intervals over seeds)."
     import matplotlib.pyplot as plt, seaborn as sns
-    mine = load_runs(out, task=task)
-    theirs = load_runs(study, task=task) if study is not None and Path(study).is_dir() else pd.DataFrame()
-    if len(theirs): theirs = theirs[theirs.run.map(lambda r: finished(r) is not None)]
+    mine, theirs = load_runs(out, task=task), study_runs(study, task)
     panels = [(mine, f"this tour: {mine.train_frames.max():,} frames")]
     if len(theirs): panels.append((theirs, f"{Path(study).name}: {theirs.train_frames.max():,} frames"))
     fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 3.8), squeeze=False)
@@ -91,7 +96,14 @@ def tour_figure(out, # the tour's folder (its two runs)
         sns.lineplot(df, x="frame", y="episode_return", hue="label", errorbar=("ci", 95), seed=0, ax=ax, marker="o", markersize=3)
         seeds = df.groupby("label").seed.nunique()
         ax.set_title(f"{title} ({df.profile.iloc[0]} profile)\nseeds: " + ", ".join(f"{l} {n}" for l, n in seeds.items()), fontsize=9)
-        ax.set_xlabel(f"{task} fine-tuning / training frames"); ax.set_ylabel("evaluation return"); ax.legend(fontsize=8)
+        ax.set_xlabel(f"{task} fine-tuning / training frames"); ax.set_ylabel("evaluation return")
+    sel = Path(out) / f"finetune_{task}_s0" / "head_selection.json"
+    if sel.exists():  # the head-selection episodes: one per head, each the zero-shot return of (head h, policy h)
+        rets, ax = json.loads(sel.read_text())["zero_shot_returns"], axes[0][0]
+        step = json.loads(sel.read_text())["frames"] / len(rets)
+        ax.scatter([step * (h + 1) for h in range(len(rets))], rets, marker="^", color="k", zorder=3, label="zero-shot, head h")
+        for h, r in enumerate(rets): ax.annotate(f"h{h}", (step * (h + 1), r), textcoords="offset points", xytext=(3, 4), fontsize=8)
+    for ax in axes[0]: ax.legend(fontsize=8)
     fig.tight_layout()
     if path is not None: Path(path).parent.mkdir(parents=True, exist_ok=True); fig.savefig(path, dpi=120)
     return fig
@@ -149,11 +161,12 @@ def run_tour(out="runs/tour", # the tour's runs, inspection, GIF and figure go h
         say(f"\n4. A rollout of the fine-tuned agent beside a uniform-random policy: {g}")
     fig = out / f"tour_{task}.png"
     tour_figure(out, task, study, path=fig)
+    theirs = study_runs(study, task)
     say(f"\n5. The curves: {fig}. The left panel is one seed and {frames} frames: it shows the mechanics (a pre-trained "
         "start, a head chosen by its zero-shot return), not whether EUCLID beats TD-MPC. "
-        + (f"The right panel is the study {study.name} on {task}: its seeds and its budget are in the panel's title; "
-           "its verdicts, with intervals, are in its notebook (`nbs/`) and the README." if study is not None and study.is_dir()
-           else "No study folder to draw beside it."))
+        + (f"The right panel is the study {study.name} on {task} ({theirs.run.nunique()} finished runs): its seeds and budget "
+           "are in the panel's title, its verdicts with their intervals in its notebook and the README." if len(theirs) else
+           f"No finished run of {'the study ' + study.name if study is not None else 'a study'} on {task} to draw beside it yet."))
     return {"inspection": res, "head_selection": heads, "table": table, "gif": g, "figure": fig}
 
 # %% ../../nbs/ops/16_demo.ipynb #b056c13d
@@ -195,7 +208,7 @@ def run_demo(out="runs/demo", # where the three runs per seed go
     table = summarize(df)
     print(f"\n{DEMO_TASK}: {profile} profile, {pt} pre-training frames, {finetune_frames} fine-tuning frames, {seeds} seed(s)")
     print(table.to_string(index=False))
-    if not done:
-        plot_curves(df, [DEMO_TASK], path=figure, title=f"demo: EUCLID ({pt} PT frames) vs TD-MPC from scratch, {profile} profile")
-        print(f"figure: {figure}")
+    plot_curves(df, [DEMO_TASK], path=figure,  # drawn again when done too: its labels follow the library's
+                title=f"demo: EUCLID ({pt} PT frames) vs TD-MPC from scratch, {profile} profile")
+    if not done: print(f"figure: {figure}")
     return table
