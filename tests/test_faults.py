@@ -195,8 +195,10 @@ def test_the_tour_on_a_fresh_clone_starts_from_the_committed_snapshot_and_stops_
     clone = _fresh_clone(tmp_path)
     tour = clone / "runs" / "tour"
     logs = [tour / "finetune_walker_walk_s0.log", tour / "tdmpc_no-schedules_walker_walk_s0.log"]
+    since = {}  # each start's own lines: the second start finds the first's in the logs
     def both_past_an_episode(pid):
-        return all(f.exists() and re.search(r"frame \d+ episode", f.read_text()) for f in logs)
+        if pid not in since: since[pid] = {f: f.stat().st_size if f.exists() else 0 for f in logs}
+        return all(f.exists() and re.search(r"frame \d+ episode", f.read_bytes()[since[pid][f]:].decode()) for f in logs)
     _start_then_stop(["demo", "--set", "env.episode_frames=40"], clone, both_past_an_episode,
                      lambda sig: f"euclid demo: {'resuming, ' if sig == signal.SIGTERM else ''}into {tour.resolve()}: a tour of EUCLID ")
     for f in logs:  # each run was stopped with the tour, at its last checkpoint, and no process holds its folder
