@@ -11,7 +11,7 @@ import torch.nn as nn
 from fastcore.basics import patch
 from ..core.config import Config
 from ..core.nets import mlp, EnsembleMLP, orthogonal_init, adam
-from ..core.intrinsic import Transitions, make_intrinsic
+from ..core.intrinsic import SKILL_METHODS, Transitions, make_intrinsic
 from .base import LoopAgent, check_mode
 from .snapshot import SnapshotError, check_state_dict, make_snapshot, register_kind, validate_snapshot
 
@@ -110,7 +110,7 @@ class DDPGAgent(LoopAgent):
             self.icm_opt = adam(self.icm.parameters(), lr=cfg.explore.lr)
         feat_dim = cfg.explore.apt_rep_dim if self.icm is not None else obs_dim
         self.explore = make_intrinsic(method, feat_dim, action_dim, cfg.explore).to(device) \
-            if mode == "pretrain" or (mode == "finetune" and method in ("diayn", "cic")) else None
+            if mode == "pretrain" or (mode == "finetune" and method in SKILL_METHODS) else None
         self.skill_dim = self.explore.skill_dim if self.explore is not None else 0
         self.actor = DDPGActor(obs_dim + self.skill_dim, action_dim, c.hidden_dim).to(device)
         self.critic = DDPGCritic(obs_dim + self.skill_dim, action_dim, c.hidden_dim).to(device)
@@ -300,11 +300,11 @@ def load_state_dict(self: DDPGAgent, sd: dict):
 def snapshot(self: DDPGAgent, frames: int = 0, # pre-training frames so far
              domain: str | None = None, # default: the agent's
             ) -> dict:
-    "The pre-training snapshot of kind `ddpg`: actor, critic, APT's ICM and the intrinsic module."
+    "The pre-training snapshot of kind `ddpg`: actor, critic, APT's ICM, and the intrinsic module where fine-tuning uses it (`SKILL_METHODS`)."
     return make_snapshot("ddpg", self.cfg, frames, self.obs_dim, self.action_dim, self.domain if domain is None else domain,
                          skill_dim=int(self.skill_dim), actor=self.actor.state_dict(), critic=self.critic.state_dict(),
                          icm=None if self.icm is None else self.icm.state_dict(),
-                         explore=None if self.explore is None else self.explore.state_dict())
+                         explore=self.explore.state_dict() if self.explore is not None and self.cfg.explore.method in SKILL_METHODS else None)
 
 def _reference(header: dict) -> dict:
     "The modules a `ddpg` snapshot's entries must fit: those of the pre-training agent its config builds."
@@ -312,7 +312,8 @@ def _reference(header: dict) -> dict:
     if header["skill_dim"] != ref.skill_dim:
         raise SnapshotError(f"skill_dim {header['skill_dim']} but its config's explore.method "
                             f"{header['config'].explore.method} has {ref.skill_dim}")
-    return {"actor": ref.actor, "critic": ref.critic, "icm": ref.icm, "explore": ref.explore}
+    explore = ref.explore if header["explore"] is not None or header["config"].explore.method in SKILL_METHODS else None
+    return {"actor": ref.actor, "critic": ref.critic, "icm": ref.icm, "explore": explore}  # older ones keep any explorer's
 
 # %% ../../nbs/agents/10_ddpg.ipynb #8dbf0945
 def finetune_ddpg_agent(snap: dict, # from `euclid_nb.agents.snapshot.read_snapshot` (validated here if its config is still JSON)

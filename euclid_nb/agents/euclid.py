@@ -15,7 +15,7 @@ from ..core.told import TOLD, TOLDLearner, RunningScale
 from ..core.nets import resolve_precision, autocast
 from ..core.planner import Planner
 from ..core.diversity import PolicyEnsemble, diversity_loss
-from ..core.intrinsic import Transitions, make_intrinsic
+from ..core.intrinsic import SKILL_METHODS, Transitions, make_intrinsic
 from .base import LoopAgent, check_mode, select_head
 from .snapshot import make_snapshot, register_kind, validate_snapshot
 
@@ -52,7 +52,7 @@ class Agent(LoopAgent):
         self.action_repeat = cfg.env.action_repeat or DEFAULT_ACTION_REPEAT.get(domain, 2)  # frames per agent step
         m = cfg.model
         self.explore = make_intrinsic(cfg.explore.method, latent_dim_for(cfg, domain), action_dim, cfg.explore).to(device) \
-            if mode == "pretrain" or cfg.explore.method in ("diayn", "cic") else None
+            if mode == "pretrain" or cfg.explore.method in SKILL_METHODS else None
         self.skill_dim = self.explore.skill_dim if self.explore is not None else 0
         self.model = TOLD(obs_dim, action_dim, m, latent_dim=latent_dim_for(cfg, domain), cond_dim=self.skill_dim).to(device)
         lr = m.lr_pretrain if mode == "pretrain" else m.lr_finetune
@@ -271,11 +271,11 @@ def load_state_dict(self: Agent, sd: dict):
 def snapshot(self: Agent, frames: int, # pre-training frames so far
              domain: str | None = None, # default: the agent's
             ) -> dict:
-    "The pre-training snapshot of kind `euclid`: the model, the phases' policies and the intrinsic module."
+    "The pre-training snapshot of kind `euclid`: the model, the phases' policies, and the intrinsic module where fine-tuning uses it (`SKILL_METHODS`)."
+    keep = self.explore is not None and self.cfg.explore.method in SKILL_METHODS  # Disagreement's ensemble: 1.9 of 5.9 MB on walker
     return make_snapshot("euclid", self.cfg, frames, self.obs_dim, self.action_dim, domain or self.domain,
                          num_phases=self.phase + 1, model=self.model.state_dict(), policies=self.phase_policies(),
-                         policy_frames=self.phase_policy_frames(frames),
-                         explore=None if self.explore is None else self.explore.state_dict())
+                         policy_frames=self.phase_policy_frames(frames), explore=self.explore.state_dict() if keep else None)
 
 def _frames_ok(snap: dict) -> str | None:
     "What is wrong with a snapshot's `policy_frames` (one frame or None per policy, none past the snapshot's), or None."
@@ -288,7 +288,8 @@ def _frames_ok(snap: dict) -> str | None:
 def _reference(header: dict) -> dict:
     "The modules a `euclid` snapshot's entries must fit: those of the pre-training agent its config builds."
     ref = Agent(header["obs_dim"], header["action_dim"], header["config"], mode="pretrain", domain=header["domain"])
-    return {"model": ref.model, "policies": [ref.model.policy] * header["num_phases"], "explore": ref.explore}
+    explore = ref.explore if header["explore"] is not None or header["config"].explore.method in SKILL_METHODS else None
+    return {"model": ref.model, "policies": [ref.model.policy] * header["num_phases"], "explore": explore}  # older ones keep any explorer's
 
 # %% ../../nbs/agents/09_euclid.ipynb #dd608c0e
 REUSABLE = {"encoder": "reuse_encoder", "dynamics": "reuse_dynamics", "reward": "reuse_reward", "critic": "reuse_critic"}

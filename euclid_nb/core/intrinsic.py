@@ -13,8 +13,8 @@ from .config import ExploreConfig, EXPLORE_METHODS
 from .nets import mlp, EnsembleMLP, orthogonal_init, adam
 
 # %% auto #0
-__all__ = ['INTRINSIC_REWARDS', 'Transitions', 'IntrinsicReward', 'Disagreement', 'knn_distances', 'RunningMeanStd',
-           'particle_entropy', 'APT', 'DIAYN', 'CIC', 'RandomExploration', 'make_intrinsic']
+__all__ = ['INTRINSIC_REWARDS', 'SKILL_METHODS', 'Transitions', 'IntrinsicReward', 'Disagreement', 'knn_distances',
+           'RunningMeanStd', 'particle_entropy', 'APT', 'DIAYN', 'CIC', 'RandomExploration', 'make_intrinsic']
 
 # %% ../../nbs/core/07_intrinsic.ipynb #967e7684
 @dataclass
@@ -279,6 +279,7 @@ class RandomExploration(IntrinsicReward):
 
 # %% ../../nbs/core/07_intrinsic.ipynb #590a3129
 INTRINSIC_REWARDS = {"disagreement": Disagreement, "apt": APT, "diayn": DIAYN, "cic": CIC, "random": RandomExploration}
+SKILL_METHODS = ("diayn", "cic")  # their fine-tuning keeps the module: a fixed skill conditions the policy (URLB); the rest fine-tune without it
 
 def make_intrinsic(method: str, # one of `INTRINSIC_REWARDS`: disagreement, apt, diayn, cic, random
                    feat_dim: int, # feature width (EUCLID: the latent dim)
