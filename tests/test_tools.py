@@ -1,4 +1,4 @@
-"The session tools for long studies: tools/commit_runs.sh commits finished runs one by one, tools/tidy_runs.sh removes starts that kept nothing; all refuse bad input."
+"The session tools for long studies: tools/commit_runs.sh commits finished runs in batches (one commit a pass), tools/tidy_runs.sh removes starts that kept nothing; all refuse bad input."
 import json, os, shutil, subprocess, sys
 import pytest
 from pathlib import Path
@@ -8,7 +8,7 @@ TOOLS = Path(__file__).resolve().parents[1] / "tools"
 def git(repo, *args):
     return subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True, check=True).stdout
 
-def test_commit_runs_commits_each_finished_run_with_its_log(tmp_path):
+def test_commit_runs_commits_the_finished_runs_with_their_logs_in_one_commit(tmp_path):
     repo = tmp_path / "repo"; (repo / "tools").mkdir(parents=True)
     shutil.copy(TOOLS / "commit_runs.sh", repo / "tools")
     git(repo, "init", "-q"); git(repo, "-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "init")
@@ -24,14 +24,18 @@ def test_commit_runs_commits_each_finished_run_with_its_log(tmp_path):
            "PYTHON": sys.executable}  # the interpreter with euclid_nb, whose done_summary decides
     r = subprocess.run(["bash", "tools/commit_runs.sh", "study", "--once"], cwd=repo, capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr
-    log = git(repo, "log", "--format=%s").splitlines()
-    assert log == ["study: zs_done finished (2 tasks zero-shot, 50 s)", "study: pt finished (100 frames, 12 s)", "init"], log
-    assert git(repo, "show", "--name-only", "--format=", "HEAD~1").split() == ["results/study/pt.log", "results/study/pt/done.json"]
+    log = git(repo, "log", "--format=%B").strip().splitlines()
+    assert log == ["study: 2 runs finished", "", "pt (100 frames, 12 s)", "zs_done (2 tasks zero-shot, 50 s)", "", "init"], log
+    assert git(repo, "show", "--name-only", "--format=", "HEAD").split() == [
+        "results/study/pt.log", "results/study/pt/done.json", "results/study/zs_done/config.json", "results/study/zs_done/zero_shot.json"]
     left = git(repo, "status", "--porcelain", "--untracked-files=all").split("\n")
     assert {l.split()[-1] for l in left if l} == {"tools/commit_runs.sh", "results/study/running/config.json", "results/study/zs_half/config.json",
                                                  "results/study/zs_half/zero_shot.json"}
     r = subprocess.run(["bash", "tools/commit_runs.sh", "study", "--once"], cwd=repo, capture_output=True, text=True, env=env)
-    assert r.returncode == 0 and r.stdout == "" and len(git(repo, "log", "--format=%s").splitlines()) == 3  # nothing new
+    assert r.returncode == 0 and r.stdout == "" and len(git(repo, "log", "--format=%s").splitlines()) == 2  # nothing new
+    (runs / "running" / "done.json").write_text(json.dumps({"frames": 7, "wall_s": 1}))  # one more finishes: a commit of its own
+    r = subprocess.run(["bash", "tools/commit_runs.sh", "study", "--once"], cwd=repo, capture_output=True, text=True, env=env)
+    assert r.returncode == 0 and git(repo, "log", "-1", "--format=%s").strip() == "study: running (7 frames, 1 s) finished", r.stderr
 
 def test_session_tools_refuse_bad_input_in_one_line():
     for argv, msg in ((["commit_runs.sh", "no_such_experiment", "--once"], "commit_runs: no results/no_such_experiment"),

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Commit each finished run of an experiment under results/ (its folder and its .log) as it finishes, one commit a run.
-#   bash tools/commit_runs.sh walker_cpubench          # every 60 s until stopped (Ctrl-C); --once: one pass
+# Commit the finished runs of an experiment under results/ (each run's folder and its .log), in batches: one commit per
+# pass for every run finished since the last (issue 42: not one commit a run).
+#   bash tools/commit_runs.sh walker_cpubench          # a pass every COMMIT_EVERY seconds (default 1800) until stopped (Ctrl-C)
+#   bash tools/commit_runs.sh walker_cpubench --once   # one pass (tools/sweep_session.sh runs one when its sweep ends)
 # A run is finished when euclid_nb.run.rundir.done_summary says so: a done.json, or a zero_shot.json with every task its
 # config.json names (the sweep's own rule).
 # Checkpoints and other ignored files stay out (.gitignore). Commits take the lock .git/runs.lock, which anything
@@ -20,18 +22,23 @@ finished() {  # prints euclid_nb.run.rundir.done_summary of a run folder ("N fra
 }
 
 while true; do
+  names=(); paths=(); infos=()
   for d in results/"$exp"/*/; do
     d=${d%/}
     [ -n "$(git status --porcelain -- "$d" "$d.log")" ] || continue
     info=$(finished "$d"); [ -n "$info" ] || continue
-    name=$(basename "$d")
+    names+=("$(basename "$d")"); infos+=("$(basename "$d") ($info)"); paths+=("$d"); [ -f "$d.log" ] && paths+=("$d.log")
+  done
+  if [ ${#names[@]} -gt 0 ]; then
     (
       flock 9
-      git add -- "$d" $( [ -f "$d.log" ] && echo "$d.log" )
-      git commit -q -m "$exp: $name finished ($info)" -- "$d" $( [ -f "$d.log" ] && echo "$d.log" )
-      echo "$(date +%T) committed $name ($info)"
+      git add -- "${paths[@]}"
+      if [ ${#names[@]} -eq 1 ]; then msg="$exp: ${infos[0]} finished"
+      else msg="$exp: ${#names[@]} runs finished"$'\n\n'"$(printf '%s\n' "${infos[@]}")"; fi
+      git commit -q -m "$msg" -- "${paths[@]}"
+      echo "$(date +%T) committed ${#names[@]} run(s): ${names[*]}"
     ) 9>"$lock"
-  done
+  fi
   [ "$once" = --once ] && break
-  sleep 60
+  sleep "${COMMIT_EVERY:-1800}"
 done

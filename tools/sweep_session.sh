@@ -14,7 +14,8 @@
 #   WHEN + D: a run that its own rate says ends within D after WHEN goes on to its end). A slot that
 #   no run can use before WHEN runs a head start of a held run (--fill-idle), which a later session resumes if it has
 #   these files (a fresh clone drops it).
-# - tools/commit_runs.sh commits each finished run with its log as it finishes; when the sweep ends, the loop stops, a last
+# - tools/commit_runs.sh commits the finished runs with their logs, all those finished since its last pass in one commit, every
+#   COMMIT_EVERY seconds (default 1800); when the sweep ends, the loop stops, a last
 #   pass commits what finished, and tools/tidy_runs.sh removes the folders and logs of starts that kept nothing.
 # Both go on in the background with nohup; their logs are in /tmp/sweep_session/EXPERIMENT-HHMMSS/. Stop: kill the PIDs it prints.
 set -euo pipefail
