@@ -10,10 +10,10 @@ from pathlib import Path
 import numpy as np
 
 # %% auto #0
-__all__ = ['METHODS', 'EXPLORE_METHODS', 'PROFILES', 'ABSENT_BEFORE', 'METHOD_DEFAULTS', 'EnvConfig', 'ModelConfig',
+__all__ = ['METHODS', 'EXPLORE_METHODS', 'PROFILES', 'ABSENT_BEFORE', 'REMOVED', 'METHOD_DEFAULTS', 'EnvConfig', 'ModelConfig',
            'PlannerConfig', 'TrainConfig', 'PretrainConfig', 'FinetuneConfig', 'ExploreConfig', 'DDPGConfig', 'Config',
-           'ConfigError', 'validate', 'override', 'from_dict', 'load_config', 'make_config', 'resolve_device',
-           'set_seed']
+           'ConfigError', 'validate', 'override', 'migrate_config', 'from_dict', 'load_config', 'make_config',
+           'resolve_device', 'set_seed']
 
 # %% ../../nbs/core/00_config.ipynb #8063b33e
 @dataclass
@@ -77,7 +77,6 @@ class TrainConfig:
     eval_episodes: int = 10
     train_frames: int = 100_000  # budget of `euclid train` (from scratch) and of fine-tuning
     checkpoint_every_frames: int = 10_000
-    log_every_frames: int = 1000
     device: str = "auto"  # auto: cuda if available, else cpu
     threads: int = 0  # torch CPU threads; 0 leaves torch's default
     precision: str = "fp32"  # of the updates: fp32 | bf16 (autocast: bf16 matmuls, fp32 weights, losses, optimiser) | auto: bf16 on CUDA and on CPUs with bf16 matrix units (the paper profile)
@@ -140,7 +139,6 @@ class ExploreConfig:
 class DDPGConfig:
     "URLB's model-free DDPG backbone."
     hidden_dim: int = 1024
-    feature_dim: int = 50
     batch_size: int = 1024
     lr: float = 1e-4
     tau: float = 0.01
@@ -202,11 +200,11 @@ _POSITIVE_INT = {"model": ["latent_dim", "latent_dim_humanoid", "enc_dim", "mlp_
                            "target_update_every", "buffer_capacity"],
                  "planner": ["iterations", "horizon", "num_samples", "num_elites"],
                  "train": ["update_every_steps", "eval_every_frames", "eval_episodes", "train_frames",
-                           "checkpoint_every_frames", "log_every_frames"],
+                           "checkpoint_every_frames"],
                  "pretrain": ["pretrain_frames"],
                  "explore": ["ensemble_size", "forward_dim", "apt_k", "apt_rep_dim", "diayn_skill_dim", "skill_every_steps",
                              "diayn_hidden", "cic_skill_dim", "cic_k", "cic_hidden"],
-                 "ddpg": ["hidden_dim", "feature_dim", "batch_size", "nstep", "update_every_steps"]}
+                 "ddpg": ["hidden_dim", "batch_size", "nstep", "update_every_steps"]}
 _NONNEG_INT = {"model": ["shared_layers"], "env": ["action_repeat", "episode_frames"], "planner": ["horizon_schedule_steps", "std_schedule_steps"],
                "train": ["seed_frames", "threads"], "pretrain": ["seed_frames"], "finetune": ["head_selection_frames"],
                "ddpg": ["seed_frames"]}
@@ -246,6 +244,8 @@ def validate(cfg: Config) -> Config:
            f"must be <= the number of trajectories ({p.num_samples} + policy ones), got {p.num_elites}")
     _check(p.min_std <= p.max_std, "planner.min_std", f"must be <= planner.max_std ({p.max_std}), got {p.min_std}")
     _check(cfg.ddpg.finetune_target in ("fresh", "copy"), "ddpg.finetune_target", f"must be fresh or copy, got {cfg.ddpg.finetune_target!r}")
+    _check(cfg.method != "ddpg" or cfg.train.update_every_steps == 1, "train.update_every_steps",  # else the two would multiply
+           f"is TD-MPC's and EUCLID's update cadence; DDPG's is ddpg.update_every_steps (URLB: 2): set that instead, got {cfg.train.update_every_steps}")
     _check(cfg.ddpg.intrinsic_transition in ("nstep", "step"), "ddpg.intrinsic_transition",
            f"must be nstep or step, got {cfg.ddpg.intrinsic_transition!r}")
     for key, v, ok in (("diversity_states", cfg.pretrain.diversity_states, ("data", "rollout")),
@@ -291,13 +291,13 @@ PROFILES = {
         "planner.iterations": 2, "planner.horizon": 3, "planner.num_samples": 16, "planner.num_elites": 4,
         "planner.policy_fraction": 0.25,
         "train.seed_frames": 100, "train.train_frames": 400, "train.eval_every_frames": 200, "train.eval_episodes": 1,
-        "train.checkpoint_every_frames": 200, "train.log_every_frames": 100,
+        "train.checkpoint_every_frames": 200,
         "pretrain.pretrain_frames": 400, "pretrain.snapshot_frames": (200, 400),
         "finetune.head_selection_frames": 100,
         "explore.ensemble_size": 2, "explore.forward_dim": 16, "explore.apt_rep_dim": 16, "explore.apt_k": 3,
         "explore.diayn_skill_dim": 4, "explore.diayn_hidden": 16, "explore.skill_every_steps": 10,
         "explore.cic_skill_dim": 4, "explore.cic_hidden": 16, "explore.cic_k": 3,
-        "ddpg.hidden_dim": 16, "ddpg.feature_dim": 8, "ddpg.batch_size": 8, "ddpg.seed_frames": 100,
+        "ddpg.hidden_dim": 16, "ddpg.batch_size": 8, "ddpg.seed_frames": 100,
     },
 }
 
@@ -364,9 +364,17 @@ ABSENT_BEFORE = {  # keys added after runs were made with the behaviour they now
     ("explore", "disagreement_loss"): "mse",  # before 2026-12-24
 }
 
-def _migrate(d: dict) -> dict:
-    "Older run configs: a key added later reads as the behaviour they ran (`ABSENT_BEFORE`); renamed keys that were off (0) are dropped, one that was on is refused."
+REMOVED = {  # keys that no code read, removed 2026-12-24 (issue 42): older configs keep them, and they are dropped on reading
+    ("train", "log_every_frames"): "a log line is written per episode and per evaluation",
+    ("ddpg", "feature_dim"): "URLB sizes its pixel encoder's projection with it; on states there is none",
+}
+
+def migrate_config(d: dict, # a run's config as an older version wrote it (`config.json`, a snapshot's)
+                  ) -> dict:
+    "An older config as today's code reads it: a key added later reads as the behaviour it ran (`ABSENT_BEFORE`), a removed one is dropped (`REMOVED`); renamed keys that were off (0) are dropped, one that was on is refused."
     d = {k: dict(v) if isinstance(v, dict) else v for k, v in d.items()}
+    for sec, key in REMOVED:
+        if isinstance(d.get(sec), dict): d[sec].pop(key, None)
     for (sec, key), ran in ABSENT_BEFORE.items():
         if isinstance(d.get(sec), dict) and d[sec] and key not in d[sec]: d[sec][key] = ran
     for (sec, old), new in _RENAMED.items():
@@ -377,7 +385,7 @@ def _migrate(d: dict) -> dict:
 
 def from_dict(d: dict) -> Config:
     "Build a validated `Config` from a nested dict (as written by `Config.to_dict`); unknown keys are errors."
-    d = _migrate(d)
+    d = migrate_config(d)
     sub = {}
     for f in fields(Config):
         if f.name in d and isinstance(d[f.name], dict):

@@ -7,7 +7,7 @@ with the same command, or starts again cleanly when nothing durable was written 
 from __future__ import annotations
 import csv, fcntl, io, json, os, pickle, signal
 from pathlib import Path
-from ..core.config import Config, ConfigError
+from ..core.config import Config, ConfigError, migrate_config
 from ..core.io import atomic_write, tmp_path, remove_stale_tmp, save_checkpoint, unpickling_refusal  # torch is imported where it is used: the sweep driver, which reads run folders, starts without it
 
 # %% auto #0
@@ -165,6 +165,8 @@ DERIVED_KEYS = {"resolved_precision"}  # what the machine made of the config (au
 ABSENT_MEANS = {"experiment": ""}  # top-level keys added later that change nothing a run computes: absent reads as this
 
 def _differs(old: dict, new: dict, out) -> list[str]:
+    try: old = migrate_config(old)  # as today's code reads it: keys added or removed since the folder was made
+    except ConfigError: pass
     keys = sorted(k for k in set(old) | set(new) if k != "snapshot" and k not in DERIVED_KEYS
                   and old.get(k, ABSENT_MEANS.get(k)) != new.get(k, ABSENT_MEANS.get(k)))
     if ("snapshot" in old) != ("snapshot" in new) or ("snapshot" in new and
