@@ -33,3 +33,10 @@ def test_committed_snapshots_in_the_old_formats_still_load(fmt, kind):
     if kind == "euclid": assert len(agent.snapshot_policies) == snap["num_phases"]
     else: assert all(torch.equal(agent.critic.state_dict()[k], v) for k, v in snap["critic"].items() if k.startswith("trunk."))
     assert hashlib.sha256(p.read_bytes()).hexdigest() == before, f"{p} was modified"
+
+def test_an_unknown_kind_names_the_agents_kinds_in_a_fresh_process():
+    "One table (`agents.base.AGENT_CLASSES`) says where the agents live; their modules register their snapshot kinds on demand."
+    import subprocess, sys
+    r = subprocess.run([sys.executable, "-c", "from euclid_nb.agents.snapshot import snapshot_kind\n"
+                        "try: snapshot_kind('sac')\nexcept ValueError as e: print(e)"], capture_output=True, text=True)
+    assert r.stdout.strip() == "unknown snapshot kind 'sac'; known: ddpg, euclid", r.stdout + r.stderr

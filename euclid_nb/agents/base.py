@@ -11,7 +11,7 @@ import torch
 from fastcore.basics import patch
 
 # %% auto #0
-__all__ = ['MODES', 'check_mode', 'LoopAgent', 'select_head']
+__all__ = ['MODES', 'AGENT_CLASSES', 'AGENTS', 'check_mode', 'LoopAgent', 'select_head', 'AgentRegistry']
 
 # %% ../../nbs/agents/08a_base.ipynb #36973107
 MODES = ("scratch", "pretrain", "finetune")
@@ -159,3 +159,19 @@ def choose_head(self: LoopAgent, returns: list[float], # the selection episodes'
                ) -> int:
     "The head to keep after the selection episodes (default: `select_head`, the highest return)."
     return select_head(returns)
+
+# %% ../../nbs/agents/08a_base.ipynb #ec432eae
+import importlib
+from ..core.config import ConfigError
+
+class AgentRegistry(dict):
+    "Method name -> agent class, each imported from its module (`module:Class` in `AGENT_CLASSES`) the first time it is asked for."
+    def __missing__(self, method: str):
+        if method not in AGENT_CLASSES:
+            raise ConfigError(f"method {method!r}: no agent class for it; known: {', '.join(AGENT_CLASSES)}")
+        module, name = AGENT_CLASSES[method].split(":")
+        self[method] = getattr(importlib.import_module(module), name)
+        return self[method]
+
+AGENT_CLASSES = {"tdmpc": "euclid_nb.agents.euclid:Agent", "euclid": "euclid_nb.agents.euclid:Agent", "ddpg": "euclid_nb.agents.ddpg:DDPGAgent"}
+AGENTS = AgentRegistry()  # the loop builds `AGENTS[cfg.method](...)`: a new method adds one line to AGENT_CLASSES

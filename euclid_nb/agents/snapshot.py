@@ -13,17 +13,17 @@ import torch
 from ..core.config import Config, from_dict
 from ..core.envs import DOMAINS
 from ..core.io import save_checkpoint, unpickling_refusal
+from .base import AGENT_CLASSES
 
 # %% auto #0
-__all__ = ['SNAPSHOT_FORMAT', 'LEGACY_FORMATS', 'HEADER', 'KIND_MODULES', 'KINDS', 'SnapshotError', 'SnapshotKind',
-           'register_kind', 'snapshot_kind', 'make_snapshot', 'save_snapshot', 'check_state_dict', 'validate_snapshot',
-           'read_snapshot', 'finetune_from_snapshot']
+__all__ = ['SNAPSHOT_FORMAT', 'LEGACY_FORMATS', 'HEADER', 'KINDS', 'SnapshotError', 'SnapshotKind', 'register_kind',
+           'snapshot_kind', 'make_snapshot', 'save_snapshot', 'check_state_dict', 'validate_snapshot', 'read_snapshot',
+           'finetune_from_snapshot']
 
 # %% ../../nbs/agents/08b_snapshot.ipynb #addaec70
 SNAPSHOT_FORMAT = "euclid_nb.snapshot/2"
 LEGACY_FORMATS = {"euclid_nb.snapshot/1": "euclid", "euclid_nb.ddpg_snapshot/1": "ddpg"}  # format -> the kind it implies
 HEADER = ("format", "kind", "config", "frames", "obs_dim", "action_dim", "domain")
-KIND_MODULES = {"euclid": "euclid_nb.agents.euclid", "ddpg": "euclid_nb.agents.ddpg"}  # imported on demand: they register their kind
 
 class SnapshotError(ValueError):
     "A file or dict that is not a valid euclid_nb snapshot."
@@ -52,8 +52,9 @@ def register_kind(name: str, # the `kind` field
 
 def snapshot_kind(name: str) -> SnapshotKind:
     "The registered kind `name` (importing the agent module that declares it if need be); `SnapshotError` if unknown."
-    if name not in KINDS and name in KIND_MODULES: importlib.import_module(KIND_MODULES[name])
-    if name not in KINDS: raise SnapshotError(f"unknown snapshot kind {name!r}; known: {', '.join(sorted({*KINDS, *KIND_MODULES}))}")
+    if name not in KINDS:  # an agent module registers its kind when imported: import those of `AGENT_CLASSES`
+        for spec in dict.fromkeys(AGENT_CLASSES.values()): importlib.import_module(spec.split(":")[0])
+    if name not in KINDS: raise SnapshotError(f"unknown snapshot kind {name!r}; known: {', '.join(sorted(KINDS))}")
     return KINDS[name]
 
 # %% ../../nbs/agents/08b_snapshot.ipynb #241f4ead

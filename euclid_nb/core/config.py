@@ -364,10 +364,8 @@ ABSENT_BEFORE = {  # keys added after runs were made with the behaviour they now
     ("explore", "disagreement_loss"): "mse",  # before 2026-12-24
 }
 
-REMOVED = {  # keys that no code read, removed 2026-12-24 (issue 42): older configs keep them, and they are dropped on reading
-    ("train", "log_every_frames"): "a log line is written per episode and per evaluation",
-    ("ddpg", "feature_dim"): "URLB sizes its pixel encoder's projection with it; on states there is none",
-}
+REMOVED = {("train", "log_every_frames"): "a log line per episode and evaluation",  # read by no code, gone 2026-12-24 (issue 42):
+           ("ddpg", "feature_dim"): "URLB sizes a pixel encoder with it; states have none"}  # older configs drop them on reading
 
 def migrate_config(d: dict, # a run's config as an older version wrote it (`config.json`, a snapshot's)
                   ) -> dict:

@@ -43,7 +43,8 @@ def read_run(run_dir) -> tuple:
 def load_run_agent(run_dir, # a fine-tuning or from-scratch run folder
                    device: str = "cpu"):
     "The agent of `run_dir` as its last checkpoint left it, with the run's `Config`, mode and frame count."
-    from euclid_nb.run.train import AGENTS, action_repeat
+    from euclid_nb.agents.base import AGENTS
+    from euclid_nb.run.train import action_repeat
     cfg, mode, c = read_run(run_dir)
     env = make_env(cfg.task, seed=cfg.seed, action_repeat=action_repeat(cfg))
     agent = AGENTS[cfg.method](env.observation_spec().shape[0], env.action_spec().shape[0], cfg, mode=mode,

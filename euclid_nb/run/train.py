@@ -5,7 +5,7 @@ loop, with evaluation, logs, snapshots, checkpoints and exact resume."""
 
 # %% ../../nbs/run/11_train.ipynb #b9b5d38c
 from __future__ import annotations
-import errno, importlib, json, random, sys, time
+import errno, json, random, sys, time
 from dataclasses import dataclass, asdict
 from pathlib import Path
 import numpy as np
@@ -15,14 +15,13 @@ from tqdm.auto import tqdm
 from ..core.config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
 from ..core.envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from ..core.buffer import ReplayBuffer
-from ..agents.base import LoopAgent, check_mode
+from ..agents.base import AGENTS, LoopAgent, check_mode
 from ..agents.snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
 from .rundir import RunError, RunInterrupted, Terminated, stop_pending, CSVLog, check_out_dir, open_run_dir, record_sitting, prepare_run_dir, snapshot_ref, load_checkpoint, mark_done, finished, check_finished_logs
 from ..core.io import atomic_write, remove_stale_tmp, save_checkpoint
 
 # %% auto #0
-__all__ = ['AGENT_CLASSES', 'AGENTS', 'rng_state', 'set_rng_state', 'evaluate', 'AgentRegistry', 'LoopState', 'action_repeat',
-           'run', 'TrainLoop']
+__all__ = ['rng_state', 'set_rng_state', 'evaluate', 'LoopState', 'action_repeat', 'run', 'TrainLoop']
 
 # %% ../../nbs/run/11_train.ipynb #a2c0736f
 def rng_state() -> dict:
@@ -69,19 +68,6 @@ def evaluate(agent: LoopAgent, envs: list, # one env per evaluation episode
         if ts[0].last(): break
     agent.begin_episode()
     return float(returns.mean()), float(returns.std())
-
-# %% ../../nbs/run/11_train.ipynb #ec432eae
-class AgentRegistry(dict):
-    "Method name -> agent class, each imported from its module (`module:Class` in `AGENT_CLASSES`) the first time it is asked for."
-    def __missing__(self, method: str):
-        if method not in AGENT_CLASSES:
-            raise ConfigError(f"method {method!r}: no agent class for it; known: {', '.join(AGENT_CLASSES)}")
-        module, name = AGENT_CLASSES[method].split(":")
-        self[method] = getattr(importlib.import_module(module), name)
-        return self[method]
-
-AGENT_CLASSES = {"tdmpc": "euclid_nb.agents.euclid:Agent", "euclid": "euclid_nb.agents.euclid:Agent", "ddpg": "euclid_nb.agents.ddpg:DDPGAgent"}
-AGENTS = AgentRegistry()  # the loop builds `AGENTS[cfg.method](...)`: a new method adds one line to AGENT_CLASSES
 
 # %% ../../nbs/run/11_train.ipynb #f35fea72
 @dataclass
