@@ -50,3 +50,14 @@ def test_a_study_in_progress_says_what_is_missing(tmp_path):
     assert "1 seeds x 4 tasks" in text
     assert "| walker_stand | - | " in text  # EUCLID's cell in Table 1 is empty
     assert "not run yet (stage 5" not in text and "RQ5: every pre-trained component helps" in text  # one seed of each: in the summary, not missing
+
+def test_a_damaged_run_is_named_and_refused_not_counted(tmp_path):
+    "Issue 43: a finished run whose eval.csv was cut short is named in a warning; the final cell counts the runs measured there (n=2), and its claims get no verdict."
+    make_study(tmp_path, seeds=3)  # the 3 seeds the manifest declares
+    run = tmp_path / "walker_cpubench" / "finetune_walker_walk_s1"
+    ev = (run / "eval.csv").read_text().splitlines()
+    (run / "eval.csv").write_text("\n".join(ev[:2]) + "\n")  # the header and frame 0: a log cut short by a crash
+    text = run_study(tmp_path)
+    assert f"{run}: finished at frame 50000 (done.json) but eval.csv ends at frame 0: a truncated log" in text  # named, and what is wrong
+    assert "| walker_walk | 289 [283, 296] (n=2) |" in text  # its cell counts the two runs read whole
+    assert "inconclusive (n = 2 vs 3" in text  # walker_walk's EUCLID claims: no verdict from 2 of the 3 seeds
