@@ -30,7 +30,6 @@ class LoopAgent:
     head: int = 0  # the dynamics head the agent acts with (logged in train.csv)
     seed_burst: bool = False  # when the random frames end, make one update per agent step so far at once (TD-MPC)
     horizon_setting: str = "model.horizon"  # the setting that sets `update_horizon` (named when it is too long)
-    default_action_repeat: int | None = None  # frames per action when `env.action_repeat=0` (None: the domain's)
     per_alpha: float = 0.0  # prioritised replay's exponent (0: uniform sampling)
 
     @property

@@ -136,7 +136,6 @@ class DDPGAgent(LoopAgent):
     seed_burst = False  # URLB makes no catch-up updates after the seed frames
     skill_resampling_auto = True  # URLB redraws DIAYN skills every `explore.skill_every_steps` while fine-tuning too
     horizon_setting = "ddpg.nstep"  # `update_horizon` is the n of the n-step return
-    default_action_repeat = 1  # URLB acts on every frame
 
     @property
     def update_horizon(self) -> int:

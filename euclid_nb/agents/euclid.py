@@ -10,7 +10,7 @@ import numpy as np
 import torch
 from fastcore.basics import patch
 from ..core.config import Config
-from ..core.envs import DEFAULT_ACTION_REPEAT
+from ..core.domains import frames_per_step
 from ..core.told import TOLD, TOLDLearner, RunningScale
 from ..core.nets import resolve_precision, autocast
 from ..core.planner import Planner
@@ -49,7 +49,7 @@ class Agent(LoopAgent):
                  device: str = "cpu"):
         self.obs_dim, self.action_dim, self.cfg, self.mode = obs_dim, action_dim, cfg, check_mode(mode)
         self.domain, self.device = domain, device
-        self.action_repeat = cfg.env.action_repeat or DEFAULT_ACTION_REPEAT.get(domain, 2)  # frames per agent step
+        self.action_repeat = frames_per_step(cfg.method, domain, cfg.env.action_repeat)  # frames per agent step: the one rule
         m = cfg.model
         self.explore = make_intrinsic(cfg.explore.method, latent_dim_for(cfg, domain), action_dim, cfg.explore).to(device) \
             if mode == "pretrain" or cfg.explore.method in SKILL_METHODS else None

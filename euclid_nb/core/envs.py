@@ -23,9 +23,7 @@ except (ImportError, RuntimeError, AttributeError, OSError):
     import dm_control._render
 
 # %% auto #0
-__all__ = ['DOMAINS', 'TASKS', 'PRETRAIN_TASKS', 'DEFAULT_ACTION_REPEAT', 'EPISODE_TIME', 'EXPERT_SCORES', 'JACO_TARGETS',
-           'domain_of', 'episode_frames', 'normalized_score', 'WalkerFlip', 'QuadrupedStandJump', 'JacoReach',
-           'TaskEnv', 'make_env', 'bench_envs']
+__all__ = ['JACO_TARGETS', 'WalkerFlip', 'QuadrupedStandJump', 'JacoReach', 'TaskEnv', 'make_env', 'bench_envs']
 
 # %% ../../nbs/core/01_envs.ipynb #1b07dbaa
 import numpy as np
@@ -39,54 +37,8 @@ from dm_control.composer import initializers
 from dm_control.composer.variation import distributions
 from dm_control.entities import props
 from dm_control.manipulation.shared import arenas, constants, observations, robots, workspaces
-
-# %% ../../nbs/core/01_envs.ipynb #15167ff2
-DOMAINS = {
-    "walker": ("walker_stand", "walker_walk", "walker_run", "walker_flip"),
-    "quadruped": ("quadruped_stand", "quadruped_walk", "quadruped_run", "quadruped_jump"),
-    "jaco": ("jaco_reach_top_left", "jaco_reach_top_right", "jaco_reach_bottom_left", "jaco_reach_bottom_right"),
-    "humanoid": ("humanoid_stand", "humanoid_walk", "humanoid_run"),
-}
-TASKS = tuple(t for ts in DOMAINS.values() for t in ts)
-PRETRAIN_TASKS = {"walker": "walker_stand", "quadruped": "quadruped_walk", "jaco": "jaco_reach_top_left",
-                  "humanoid": "humanoid_stand"}  # humanoid: our assumption, the paper does not say
-DEFAULT_ACTION_REPEAT = {"walker": 2, "quadruped": 4, "jaco": 2, "humanoid": 2}
-# (time limit in s, control timestep in s) of each domain; episode frames = time limit / control timestep
-EPISODE_TIME = {"walker": (25.0, 0.025), "quadruped": (20.0, 0.02), "jaco": (10.0, 0.04), "humanoid": (25.0, 0.025)}
-
-def _unknown(task):
-    return ValueError(f"unknown task {task!r}; valid tasks: {', '.join(TASKS)}")
-
-def domain_of(task: str, # a task name such as `walker_flip`
-             ) -> str:
-    "The domain of `task` (`walker_flip` -> `walker`); ValueError for an unknown task."
-    if task not in TASKS: raise _unknown(task)
-    return task.split("_", 1)[0]
-
-def episode_frames(domain: str, # one of `DOMAINS`
-                  ) -> int:
-    "Environment frames in one episode of `domain`: its time limit over its control timestep (walker: 1000)."
-    if domain not in EPISODE_TIME: raise ValueError(f"unknown domain {domain!r}; valid domains: {', '.join(EPISODE_TIME)}")
-    time_limit, dt = EPISODE_TIME[domain]
-    return int(round(time_limit / dt))
-
-# %% ../../nbs/core/01_envs.ipynb #f21a6068
-EXPERT_SCORES = {
-    "walker_stand": 984, "walker_walk": 971, "walker_run": 796, "walker_flip": 799,
-    "quadruped_stand": 920, "quadruped_walk": 866, "quadruped_run": 888, "quadruped_jump": 888,
-    "jaco_reach_top_left": 191, "jaco_reach_top_right": 223, "jaco_reach_bottom_left": 193,
-    "jaco_reach_bottom_right": 203,
-}
-
-def normalized_score(task: str, # one of the 12 URLB tasks
-                     episode_return: float, # an episode's (or a mean) return
-                    ) -> float:
-    "`episode_return / EXPERT_SCORES[task]` (1.0 = the expert); ValueError for humanoid and unknown tasks."
-    if task not in TASKS: raise _unknown(task)
-    if task not in EXPERT_SCORES:
-        raise ValueError(f"{task!r} has no expert score (URLB publishes none for humanoid); "
-                         f"tasks with one: {', '.join(EXPERT_SCORES)}")
-    return float(episode_return) / EXPERT_SCORES[task]
+from .domains import (DOMAINS, TASKS, PRETRAIN_TASKS, DEFAULT_ACTION_REPEAT, EPISODE_TIME, EXPERT_SCORES,
+                                   domain_of, episode_frames, normalized_score)  # the task registry, without dm_control
 
 # %% ../../nbs/core/01_envs.ipynb #0211fbd3
 class WalkerFlip(walker.PlanarWalker):

@@ -9,29 +9,21 @@ import json, math
 from pathlib import Path
 import numpy as np
 import pandas as pd
-from ..core.config import ConfigError, make_config  # euclid_nb.core.envs (dm_control) is imported where it is used
+from ..core.config import ConfigError, make_config
+from ..core.domains import TASKS, domain_of, frames_per_step  # the one rule for frames per agent step (no dm_control)
 
 # %% auto #0
-__all__ = ['KIND', 'frames_per_step', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate',
-           'eval_rate', 'learning_start', 'machine_name', 'this_machine', 'kept_sittings', 'run_machine',
-           'sitting_rates', 'speed_now', 'rates', 'deadline_rates', 'price', 'speed_ratios', 'speed_factor',
-           'speed_factors', 'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left',
-           'seconds_left', 'seconds_to_checkpoint', 'plan']
+__all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall_rate', 'episode_rate', 'eval_rate',
+           'learning_start', 'machine_name', 'this_machine', 'kept_sittings', 'run_machine', 'sitting_rates',
+           'speed_now', 'rates', 'deadline_rates', 'price', 'speed_ratios', 'speed_factor', 'speed_factors',
+           'zero_shot_frames', 'run_frames', 'checkpoint_frame', 'frames_reached', 'frames_left', 'seconds_left',
+           'seconds_to_checkpoint', 'plan']
 
 # %% ../../nbs/ops/17d_costs.ipynb #2da30cba
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
 
-def frames_per_step(method: str, # euclid, tdmpc or ddpg
-                    domain: str, # walker, quadruped, jaco, humanoid
-                    configured: int = 0, # `env.action_repeat` (0: the agent's default)
-                   ) -> int:
-    "Environment frames per agent step: `env.action_repeat`, or the agent's default (URLB's DDPG acts on every frame, EUCLID and TD-MPC repeat per domain)."
-    from euclid_nb.core.envs import DEFAULT_ACTION_REPEAT
-    return int(configured) if configured else 1 if method == "ddpg" else DEFAULT_ACTION_REPEAT.get(domain, 2)
-
 def _domain(cfg: dict) -> str:
     "The domain of a config (or a manifest run's values): '' when it names neither a domain nor a known task (then 2 frames a step, 1 for DDPG)."
-    from euclid_nb.core.envs import TASKS, domain_of
     return cfg.get("domain") or (domain_of(cfg["task"]) if cfg.get("task") in TASKS else "")
 
 def run_kind(cfg: dict) -> dict:

@@ -14,6 +14,7 @@ from fastcore.basics import patch
 from tqdm.auto import tqdm
 from ..core.config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
 from ..core.envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
+from ..core.domains import frames_per_step
 from ..core.buffer import ReplayBuffer
 from ..agents.base import AGENTS, LoopAgent, check_mode
 from ..agents.snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
@@ -85,9 +86,9 @@ class LoopState:
 def _budget(cfg: Config, mode: str) -> int:
     return cfg.pretrain.pretrain_frames if mode == "pretrain" else cfg.train.train_frames
 
-def action_repeat(cfg: Config) -> int | None:
-    "`env.action_repeat`, where 0 means the agent's `default_action_repeat`: URLB's DDPG 1, EUCLID/TD-MPC per domain (None)."
-    return cfg.env.action_repeat or AGENTS[cfg.method].default_action_repeat
+def action_repeat(cfg: Config) -> int:
+    "Environment frames per agent step of the run (`frames_per_step`: `env.action_repeat`, else DDPG 1, else the domain's)."
+    return frames_per_step(cfg.method, cfg.domain or domain_of(cfg.task), cfg.env.action_repeat)
 
 # %% ../../nbs/run/11_train.ipynb #c0ffee11
 def _checkpoint_note(ckpt: Path, frame: int) -> str:
