@@ -86,7 +86,7 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--grace", default=None, metavar="DURATION", help="with --deadline: a run that its own rate says ends within DURATION after WHEN "
                    "(10m, 90s) goes on to its end instead of stopping at WHEN; nothing starts after WHEN, and what runs at WHEN + DURATION stops")
     w.add_argument("--adopt", action="store_true", help="stamp the manifest's id into its existing runs made before manifests (config.json without one), where they match it; run nothing")
-    d = sub.add_parser("demo", help="the README's main job: a tour of EUCLID from a committed walker snapshot (CPU, ~11 min); "
+    d = sub.add_parser("demo", help="the README's main job: a tour of EUCLID from a committed walker snapshot (CPU, ~9 min); "
                        "--from-scratch: a small pre-training and fine-tuning of its own (~36 min)")
     d.add_argument("--from-scratch", action="store_true", help="pre-train and fine-tune a small EUCLID here, against TD-MPC from scratch")
     d.add_argument("--out", default=None, help="where the runs and figure go (default runs/tour; with --from-scratch runs/demo)")

@@ -13,7 +13,8 @@ from ..core.config import Config
 from ..core.nets import mlp, EnsembleMLP, orthogonal_init, adam
 from ..core.intrinsic import SKILL_METHODS, Transitions, make_intrinsic
 from .base import LoopAgent, check_mode
-from .snapshot import SnapshotError, check_state_dict, make_snapshot, register_kind, validate_snapshot
+from .snapshot import (SnapshotError, check_state_dict, explore_entry, explore_reference, make_snapshot,
+                                       register_kind, validate_snapshot)
 
 # %% auto #0
 __all__ = ['DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update', 'ICMRepresentation', 'DDPGAgent',
@@ -303,7 +304,7 @@ def snapshot(self: DDPGAgent, frames: int = 0, # pre-training frames so far
     return make_snapshot("ddpg", self.cfg, frames, self.obs_dim, self.action_dim, self.domain if domain is None else domain,
                          skill_dim=int(self.skill_dim), actor=self.actor.state_dict(), critic=self.critic.state_dict(),
                          icm=None if self.icm is None else self.icm.state_dict(),
-                         explore=self.explore.state_dict() if self.explore is not None and self.cfg.explore.method in SKILL_METHODS else None)
+                         explore=explore_entry(self.explore, self.cfg))
 
 def _reference(header: dict) -> dict:
     "The modules a `ddpg` snapshot's entries must fit: those of the pre-training agent its config builds."
@@ -311,8 +312,7 @@ def _reference(header: dict) -> dict:
     if header["skill_dim"] != ref.skill_dim:
         raise SnapshotError(f"skill_dim {header['skill_dim']} but its config's explore.method "
                             f"{header['config'].explore.method} has {ref.skill_dim}")
-    explore = ref.explore if header["explore"] is not None or header["config"].explore.method in SKILL_METHODS else None
-    return {"actor": ref.actor, "critic": ref.critic, "icm": ref.icm, "explore": explore}  # older ones keep any explorer's
+    return {"actor": ref.actor, "critic": ref.critic, "icm": ref.icm, "explore": explore_reference(header, ref.explore)}
 
 # %% ../../nbs/agents/10_ddpg.ipynb #8dbf0945
 def finetune_ddpg_agent(snap: dict, # from `euclid_nb.agents.snapshot.read_snapshot` (validated here if its config is still JSON)

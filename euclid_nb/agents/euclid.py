@@ -17,7 +17,7 @@ from ..core.planner import Planner
 from ..core.diversity import PolicyEnsemble, diversity_loss
 from ..core.intrinsic import SKILL_METHODS, Transitions, make_intrinsic
 from .base import LoopAgent, check_mode, select_head
-from .snapshot import make_snapshot, register_kind, validate_snapshot
+from .snapshot import explore_entry, explore_reference, make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
 __all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'Agent', 'pre_tanh_penalty', 'phase_at',
@@ -272,10 +272,9 @@ def snapshot(self: Agent, frames: int, # pre-training frames so far
              domain: str | None = None, # default: the agent's
             ) -> dict:
     "The pre-training snapshot of kind `euclid`: the model, the phases' policies, and the intrinsic module where fine-tuning uses it (`SKILL_METHODS`)."
-    keep = self.explore is not None and self.cfg.explore.method in SKILL_METHODS  # Disagreement's ensemble: 1.9 of 5.9 MB on walker
     return make_snapshot("euclid", self.cfg, frames, self.obs_dim, self.action_dim, domain or self.domain,
                          num_phases=self.phase + 1, model=self.model.state_dict(), policies=self.phase_policies(),
-                         policy_frames=self.phase_policy_frames(frames), explore=self.explore.state_dict() if keep else None)
+                         policy_frames=self.phase_policy_frames(frames), explore=explore_entry(self.explore, self.cfg))  # Disagreement's: 1.9 of 5.9 MB on walker
 
 def _frames_ok(snap: dict) -> str | None:
     "What is wrong with a snapshot's `policy_frames` (one frame or None per policy, none past the snapshot's), or None."
@@ -288,8 +287,7 @@ def _frames_ok(snap: dict) -> str | None:
 def _reference(header: dict) -> dict:
     "The modules a `euclid` snapshot's entries must fit: those of the pre-training agent its config builds."
     ref = Agent(header["obs_dim"], header["action_dim"], header["config"], mode="pretrain", domain=header["domain"])
-    explore = ref.explore if header["explore"] is not None or header["config"].explore.method in SKILL_METHODS else None
-    return {"model": ref.model, "policies": [ref.model.policy] * header["num_phases"], "explore": explore}  # older ones keep any explorer's
+    return {"model": ref.model, "policies": [ref.model.policy] * header["num_phases"], "explore": explore_reference(header, ref.explore)}
 
 # %% ../../nbs/agents/09_euclid.ipynb #dd608c0e
 REUSABLE = {"encoder": "reuse_encoder", "dynamics": "reuse_dynamics", "reward": "reuse_reward", "critic": "reuse_critic"}

@@ -11,14 +11,15 @@ from pathlib import Path
 from typing import Callable
 import torch
 from ..core.config import Config, from_dict
-from ..core.envs import DOMAINS
+from ..core.domains import DOMAINS
+from ..core.intrinsic import SKILL_METHODS
 from ..core.io import save_checkpoint, unpickling_refusal
 from .base import AGENT_CLASSES
 
 # %% auto #0
 __all__ = ['SNAPSHOT_FORMAT', 'LEGACY_FORMATS', 'HEADER', 'KINDS', 'SnapshotError', 'SnapshotKind', 'register_kind',
-           'snapshot_kind', 'make_snapshot', 'save_snapshot', 'check_state_dict', 'validate_snapshot', 'read_snapshot',
-           'finetune_from_snapshot']
+           'snapshot_kind', 'make_snapshot', 'save_snapshot', 'explore_entry', 'explore_reference', 'check_state_dict',
+           'validate_snapshot', 'read_snapshot', 'finetune_from_snapshot']
 
 # %% ../../nbs/agents/08b_snapshot.ipynb #addaec70
 SNAPSHOT_FORMAT = "euclid_nb.snapshot/2"
@@ -83,6 +84,16 @@ def save_snapshot(agent, # a `LoopAgent`
     "Write `agent.snapshot(frames, domain)` to `path`."
     save_checkpoint(path, agent.snapshot(frames, domain))
     return Path(path)
+
+def explore_entry(explore, # the agent's intrinsic module, or None
+                  cfg: Config) -> dict | None:
+    "A snapshot's `explore` entry: the module's state where fine-tuning reads it (`SKILL_METHODS`: its skill conditions the policy), else None."
+    return explore.state_dict() if explore is not None and cfg.explore.method in SKILL_METHODS else None
+
+def explore_reference(header: dict, # a snapshot being validated
+                      module): # the intrinsic module its config builds in pre-training
+    "The module a snapshot's `explore` entry must fit: None where fine-tuning reads none, unless the snapshot (an older one) holds one."
+    return module if header["explore"] is not None or header["config"].explore.method in SKILL_METHODS else None
 
 # %% ../../nbs/agents/08b_snapshot.ipynb #8adb14b4
 def check_state_dict(module: torch.nn.Module, # the module `sd` must fit

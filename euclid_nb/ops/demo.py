@@ -14,7 +14,7 @@ from ..core.config import make_config
 from ..run.train import run
 from ..run.rundir import RunError, finished
 from ..analysis.results import load_runs, summarize, plot_curves
-from .pool import start_process, end_process, format_duration
+from .pool import start_process, end_process
 
 # %% auto #0
 __all__ = ['REPO', 'TOUR_SNAPSHOT', 'TOUR_STUDY', 'TOUR_TASK', 'TOUR_FINETUNE_FRAMES', 'TOUR_TIME', 'DEMO_TASK',
@@ -59,7 +59,8 @@ def follow_runs(runs: dict, # label -> (run folder, `euclid` arguments), from `t
         if finished(folder): continue
         folder.parent.mkdir(parents=True, exist_ok=True)
         log = Path(f"{folder}.log"); seen = log.stat().st_size if log.exists() else 0
-        procs[label] = [start_process(argv, 1, open(log, "a")), log, seen]
+        out = open(log, "a")  # the run's own output; closed when it ends
+        procs[label] = [start_process(argv, 1, out), log, seen, out]
     def read_new():
         for p in procs.values():
             with open(p[1], "rb") as f: f.seek(p[2]); chunk = f.read()
@@ -71,6 +72,8 @@ def follow_runs(runs: dict, # label -> (run folder, `euclid` arguments), from `t
     except KeyboardInterrupt:  # Ctrl-C: each run stops at once, keeping its last checkpoint; the same command resumes
         for p in procs.values(): end_process(p[0], signal.SIGTERM)
         raise
+    finally:
+        for p in procs.values(): p[3].close()
     return {label: p[0].returncode for label, p in procs.items()}
 
 # %% ../../nbs/ops/16_demo.ipynb #ee4b9e73
@@ -83,24 +86,23 @@ def study_runs(study, # a study folder (None: none)
 
 def tour_figure(out, # the tour's folder (its two runs)
                 task: str, # the tour's task
-                study=None, # a study folder whose finished runs on `task` are drawn beside the tour's (None: the tour's only)
+                theirs=None, # the study's finished runs on `task` (`study_runs`), drawn beside the tour's (None or empty: none)
                 path=None, # save the figure here (PNG)
                ):
     "The tour's two curves and each head's zero-shot return, beside the study's finished runs on the same task (95% intervals over seeds)."
     import matplotlib.pyplot as plt, seaborn as sns
-    mine, theirs = load_runs(out, task=task), study_runs(study, task)
+    mine = load_runs(out, task=task)
     panels = [(mine, f"this tour: {mine.train_frames.max():,} frames")]
-    if len(theirs): panels.append((theirs, f"{Path(study).name}: {theirs.train_frames.max():,} frames"))
+    if theirs is not None and len(theirs): panels.append((theirs, f"{theirs.experiment.iloc[0] or 'the study'}: {theirs.train_frames.max():,} frames"))
     fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 3.8), squeeze=False)
     for ax, (df, title) in zip(axes[0], panels):
         sns.lineplot(df, x="frame", y="episode_return", hue="label", errorbar=("ci", 95), seed=0, ax=ax, marker="o", markersize=3)
         seeds = df.groupby("label").seed.nunique()
         ax.set_title(f"{title} ({df.profile.iloc[0]} profile)\nseeds: " + ", ".join(f"{l} {n}" for l, n in seeds.items()), fontsize=9)
         ax.set_xlabel(f"{task} fine-tuning / training frames"); ax.set_ylabel("evaluation return")
-    sel = Path(out) / f"finetune_{task}_s0" / "head_selection.json"
-    if sel.exists():  # the head-selection episodes: one per head, each the zero-shot return of (head h, policy h)
-        rets, ax = json.loads(sel.read_text())["zero_shot_returns"], axes[0][0]
-        step = json.loads(sel.read_text())["frames"] / len(rets)
+    for sel in Path(out).glob("finetune_*/head_selection.json"):  # one per head: the zero-shot return of (head h, policy h)
+        chosen, ax = json.loads(sel.read_text()), axes[0][0]
+        rets = chosen["zero_shot_returns"]; step = chosen["frames"] / len(rets)
         ax.scatter([step * (h + 1) for h in range(len(rets))], rets, marker="^", color="k", zorder=3, label="zero-shot, head h")
         for h, r in enumerate(rets): ax.annotate(f"h{h}", (step * (h + 1), r), textcoords="offset points", xytext=(3, 4), fontsize=8)
     for ax in axes[0]: ax.legend(fontsize=8)
@@ -159,9 +161,8 @@ def run_tour(out="runs/tour", # the tour's runs, inspection, GIF and figure go h
         g = out / f"tour_{task}.gif"
         if not g.exists(): render_run(ft, out=g)
         say(f"\n4. A rollout of the fine-tuned agent beside a uniform-random policy: {g}")
-    fig = out / f"tour_{task}.png"
-    tour_figure(out, task, study, path=fig)
-    theirs = study_runs(study, task)
+    fig, theirs = out / f"tour_{task}.png", study_runs(study, task)
+    tour_figure(out, task, theirs, path=fig)
     say(f"\n5. The curves: {fig}. The left panel is one seed and {frames} frames: it shows the mechanics (a pre-trained "
         "start, a head chosen by its zero-shot return), not whether EUCLID beats TD-MPC. "
         + (f"The right panel is the study {study.name} on {task} ({theirs.run.nunique()} finished runs): its seeds and budget "
