@@ -10,7 +10,7 @@ from __future__ import annotations
 import itertools, json, re
 from dataclasses import dataclass
 from pathlib import Path
-from ..core.config import ConfigError, METHOD_DEFAULTS, make_config
+from ..core.config import ConfigError, METHOD_DEFAULTS, make_config, snapshot_schedule
 from ..core.envs import TASKS, domain_of
 from ..run.spec import check_overrides, run_config
 try: import tomllib
@@ -136,8 +136,7 @@ def _check(v, where):
             check_overrides(v["set"]); v["domain"] = domain_of(v["task"]); make_config(v["profile"], *v["set"]); return None
         cfg, mode = _config(v)
     except ValueError as e: raise ConfigError(f"{where}: {e}") from None
-    budget = cfg.pretrain.pretrain_frames
-    return sorted({f for f in cfg.pretrain.snapshot_frames if f <= budget} | {budget})
+    return snapshot_schedule(cfg)
 
 def _config(v) -> tuple:
     "A train or pretrain run's `Config` and mode from its manifest values, as its `euclid` command makes them (`spec.run_config`)."

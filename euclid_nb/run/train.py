@@ -12,7 +12,8 @@ import numpy as np
 import torch
 from fastcore.basics import patch
 from tqdm.auto import tqdm
-from ..core.config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
+from ..core.config import (Config, ConfigError, load_config, resolve_device, set_seed, make_config,
+                                   from_dict, snapshot_schedule)
 from ..core.envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from ..core.domains import frames_per_step
 from ..core.buffer import ReplayBuffer
@@ -204,7 +205,7 @@ class TrainLoop:
         self.evals, self.trains, self.st, self.heads, self.snapshot = evals, trains, st, heads, snapshot
         self.domain, self.steps_per_ep, self.budget = domain_of(task), _steps_per_episode(env, cfg), _budget(cfg, mode)
         self.ckpt = out / "checkpoint.pt"
-        due = sorted({f for f in cfg.pretrain.snapshot_frames if f <= self.budget} | {self.budget}) if self.reward_free else []
+        due = snapshot_schedule(cfg) if self.reward_free else []
         self.snaps_due = [f for f in due if f > st.frame]  # those passed were written before the checkpoint
         name = f"{cfg.method} {mode} {self.domain if self.reward_free else task} s{cfg.seed}"  # pre-training has no task
         on_terminal = progress and sys.stderr.isatty()  # a bar on a terminal; in a log file, one plain line per episode
