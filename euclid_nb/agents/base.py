@@ -11,7 +11,8 @@ import torch
 from fastcore.basics import patch
 
 # %% auto #0
-__all__ = ['MODES', 'AGENT_CLASSES', 'AGENTS', 'check_mode', 'LoopAgent', 'select_head', 'AgentRegistry']
+__all__ = ['MODES', 'LOOP_CALLS', 'AGENT_CLASSES', 'AGENTS', 'check_mode', 'LoopAgent', 'select_head', 'EpisodeStart',
+           'AgentRegistry']
 
 # %% ../../nbs/agents/08a_base.ipynb #36973107
 MODES = ("scratch", "pretrain", "finetune")
@@ -158,6 +159,84 @@ def choose_head(self: LoopAgent, returns: list[float], # the selection episodes'
                ) -> int:
     "The head to keep after the selection episodes (default: `select_head`, the highest return)."
     return select_head(returns)
+
+# %% ../../nbs/agents/08a_base.ipynb #ede0013d
+from typing import NamedTuple
+
+LOOP_CALLS = ("replay_spec", "run_info", "selecting", "start_episode", "episode_action", "observe", "updates_due",
+              "update", "end_episode", "head", "begin_episode", "act", "state_dict", "load_state_dict", "snapshot")
+"Every member of an agent the training loop reads (`euclid_nb.run.train`); the rest are the agent's own hooks."
+
+class EpisodeStart(NamedTuple):
+    "What `LoopAgent.start_episode` tells the loop about the training episode it begins."
+    tag: int  # stored with each of its transitions, and train.csv's `phase` in pre-training
+    zero_shot: bool  # a head-selection episode: no exploration noise, no updates, no evaluation before it
+
+@patch(as_prop=True)
+def head_selection(self: LoopAgent) -> dict:
+    "This run's head selection so far: `{'returns': [...], 'chosen': head or None}` (in the agent's `state_dict`)."
+    if "_head_selection" not in self.__dict__: self._head_selection = {"returns": [], "chosen": None}
+    return self._head_selection
+
+@patch(as_prop=True)
+def selecting(self: LoopAgent) -> bool:
+    "Whether the next training episode is a zero-shot head-selection episode."
+    return len(self.head_selection["returns"]) < self.selection_episodes
+
+@patch
+def start_episode(self: LoopAgent, frame: int, # environment frames so far
+                 ) -> EpisodeStart:
+    "Begin a training episode at `frame`: `begin_episode`, `on_episode_start`, and head h for head h's zero-shot episode."
+    self.begin_episode(); self.on_episode_start(frame)
+    self._episode = EpisodeStart(self.episode_phase(frame), self.selecting)
+    if self._episode.zero_shot: self.use_head(len(self.head_selection["returns"]))
+    return self._episode
+
+@patch
+def episode_action(self: LoopAgent, obs: np.ndarray, # the observation `[obs_dim]`
+                   frame: int, # environment frames so far
+                   step: int, # agent steps so far in this episode
+                  ) -> np.ndarray:
+    "A training episode's action: `on_step`, then `act` (at random while `seeds_randomly`; no noise when zero-shot)."
+    zero_shot = self._episode.zero_shot
+    self.on_step(step)
+    return self.act(obs, eval_mode=zero_shot, frame=frame, random=self.seeds_randomly(frame, zero_shot))
+
+@patch
+def observe(self: LoopAgent, buffer, # the run's `ReplayBuffer`
+            action: np.ndarray, reward: float, next_obs: np.ndarray):
+    "Store the transition just taken, tagged with the episode's `tag`, with `transition_extras` (the skill)."
+    buffer.add(action, reward, next_obs, tag=self._episode.tag, **self.transition_extras())
+
+@patch
+def updates_due(self: LoopAgent, frame: int, # environment frames so far
+                step: int, # the agent step just taken in this episode
+                buffer, # the run's `ReplayBuffer`
+                first: bool, # no update was due before in this run
+               ) -> int:
+    "Updates to make now: 0 before `learning_starts` or a full window, 1, or the first time with `seed_burst` one per step so far."
+    if self._episode.zero_shot: return 0
+    if not (frame >= self.learning_starts and buffer.can_sample(self.update_horizon)
+            and step % self.cfg.train.update_every_steps == 0): return 0
+    return max(1, frame // self.action_repeat) if self.seed_burst and first else 1
+
+@patch
+def end_episode(self: LoopAgent, ret: float, # the episode's return
+               ) -> dict | None:
+    "After a zero-shot episode: keep its return; after the last, `choose_head`, `use_head` and the record (else None)."
+    sel = self.head_selection
+    if not self._episode.zero_shot: return None
+    sel["returns"].append(ret)
+    if len(sel["returns"]) < self.selection_episodes: return None
+    sel["chosen"] = self.choose_head(sel["returns"]); self.use_head(sel["chosen"])
+    return {"zero_shot_returns": list(sel["returns"]), "chosen_head": sel["chosen"]}
+
+@patch
+def replay_spec(self: LoopAgent) -> dict:
+    "What the run's replay needs: the window an update samples (and the setting that sets it), extras, PER's exponent."
+    return {"horizon": self.update_horizon, "horizon_setting": self.horizon_setting,
+            "extras": self.transition_fields(), "per_alpha": self.per_alpha}
+
 
 # %% ../../nbs/agents/08a_base.ipynb #ec432eae
 import importlib

@@ -254,7 +254,8 @@ def state_dict(self: Agent) -> dict:
     return {"learner": self.learner.state_dict(), "policies": self.policies.state_dict(), "phase": self.phase,
             "head": self.head, "skill": self.skill, "policy_frames": list(self.policy_frames),
             "explore": None if self.explore is None else self.explore.state_dict(),
-            "explore_optim": getattr(self.explore, "optim", None) and self.explore.optim.state_dict()}
+            "explore_optim": getattr(self.explore, "optim", None) and self.explore.optim.state_dict(),
+            "selection": copy.deepcopy(self.head_selection)}
 
 @patch
 def load_state_dict(self: Agent, sd: dict):
@@ -265,6 +266,7 @@ def load_state_dict(self: Agent, sd: dict):
     self.policy_frames = list(sd.get("policy_frames", [None] * len(self.policies)))  # checkpoints before 2026-12-24: not recorded
     if self.explore is not None and sd["explore"] is not None: self.explore.load_state_dict(sd["explore"])
     if sd.get("explore_optim"): self.explore.optim.load_state_dict(sd["explore_optim"])
+    self.head_selection.update(copy.deepcopy(sd.get("selection", {})))  # the zero-shot returns so far and the chosen head
 
 # %% ../../nbs/agents/09_euclid.ipynb #e925bb21
 @patch

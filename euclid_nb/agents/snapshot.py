@@ -18,8 +18,8 @@ from .base import AGENT_CLASSES
 
 # %% auto #0
 __all__ = ['SNAPSHOT_FORMAT', 'LEGACY_FORMATS', 'HEADER', 'KINDS', 'SnapshotError', 'SnapshotKind', 'register_kind',
-           'snapshot_kind', 'make_snapshot', 'save_snapshot', 'explore_entry', 'explore_reference', 'check_state_dict',
-           'validate_snapshot', 'read_snapshot', 'finetune_from_snapshot']
+           'snapshot_kind', 'make_snapshot', 'save_snapshot', 'explore_entry', 'explore_reference', 'snapshot_schedule',
+           'check_state_dict', 'validate_snapshot', 'read_snapshot', 'finetune_from_snapshot']
 
 # %% ../../nbs/agents/08b_snapshot.ipynb #addaec70
 SNAPSHOT_FORMAT = "euclid_nb.snapshot/2"
@@ -94,6 +94,13 @@ def explore_reference(header: dict, # a snapshot being validated
                       module): # the intrinsic module its config builds in pre-training
     "The module a snapshot's `explore` entry must fit: None where fine-tuning reads none, unless the snapshot (an older one) holds one."
     return module if header["explore"] is not None or header["config"].explore.method in SKILL_METHODS else None
+
+# %% ../../nbs/agents/08b_snapshot.ipynb #5566bb75
+def snapshot_schedule(cfg: Config, # a pre-training's config
+                     ) -> list[int]:
+    "Frames at which a pre-training with `cfg` writes a snapshot: its `snapshot_frames` within budget, and its last frame."
+    budget = cfg.pretrain.pretrain_frames
+    return sorted({f for f in cfg.pretrain.snapshot_frames if f <= budget} | {budget})
 
 # %% ../../nbs/agents/08b_snapshot.ipynb #8adb14b4
 def check_state_dict(module: torch.nn.Module, # the module `sd` must fit

@@ -13,7 +13,7 @@ import numpy as np
 __all__ = ['METHODS', 'EXPLORE_METHODS', 'PROFILES', 'ABSENT_BEFORE', 'REMOVED', 'METHOD_DEFAULTS', 'EnvConfig', 'ModelConfig',
            'PlannerConfig', 'TrainConfig', 'PretrainConfig', 'FinetuneConfig', 'ExploreConfig', 'DDPGConfig', 'Config',
            'ConfigError', 'validate', 'override', 'migrate_config', 'from_dict', 'load_config', 'make_config',
-           'snapshot_schedule', 'resolve_device', 'set_seed']
+           'resolve_device', 'set_seed']
 
 # %% ../../nbs/core/00_config.ipynb #8063b33e
 @dataclass
@@ -430,12 +430,6 @@ def make_config(profile: str = "paper", # one of `PROFILES`
     meth = [_assign(k, v) for k, v in METHOD_DEFAULTS.get(key, {}).items()]
     prof = [_assign(k, v) for k, v in PROFILES[profile].items()]
     return override(Config(profile=profile, **top), *meth, *prof, *overrides, **kw)
-
-# %% ../../nbs/core/00_config.ipynb #5566bb75
-def snapshot_schedule(cfg: Config) -> list[int]:
-    "Frames at which a pre-training with `cfg` writes a snapshot: its `snapshot_frames` within budget, and its last frame."
-    budget = cfg.pretrain.pretrain_frames
-    return sorted({f for f in cfg.pretrain.snapshot_frames if f <= budget} | {budget})
 
 # %% ../../nbs/core/00_config.ipynb #106e8e57
 def resolve_device(device: str = "auto") -> str:

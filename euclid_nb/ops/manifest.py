@@ -10,7 +10,8 @@ from __future__ import annotations
 import itertools, json, re
 from dataclasses import dataclass
 from pathlib import Path
-from ..core.config import ConfigError, METHOD_DEFAULTS, make_config, snapshot_schedule
+from ..core.config import ConfigError, METHOD_DEFAULTS, make_config
+from ..agents.snapshot import snapshot_schedule
 from ..core.envs import TASKS, domain_of
 from ..run.spec import check_overrides, run_config
 try: import tomllib

@@ -202,7 +202,7 @@ def prepare_run_dir(out, cfg: Config, extra: dict | None = None) -> Path:
     return out
 
 # %% ../../nbs/run/10a_rundir.ipynb #32af08b8
-CHECKPOINT_KEYS = {"agent", "buffer", "rng", "loop", "heads"}
+CHECKPOINT_KEYS = {"agent", "buffer", "rng", "loop"}  # (and "heads" in checkpoints before 2026-12-24)
 DONE_FILE = "done.json"
 
 def load_checkpoint(path) -> dict:

@@ -12,13 +12,12 @@ import numpy as np
 import torch
 from fastcore.basics import patch
 from tqdm.auto import tqdm
-from ..core.config import (Config, ConfigError, load_config, resolve_device, set_seed, make_config,
-                                   from_dict, snapshot_schedule)
+from ..core.config import Config, ConfigError, load_config, resolve_device, set_seed, make_config, from_dict
 from ..core.envs import make_env, domain_of, TASKS, PRETRAIN_TASKS
 from ..core.domains import frames_per_step
 from ..core.buffer import ReplayBuffer
 from ..agents.base import AGENTS, LoopAgent, check_mode
-from ..agents.snapshot import read_snapshot, save_snapshot, finetune_from_snapshot
+from ..agents.snapshot import read_snapshot, save_snapshot, finetune_from_snapshot, snapshot_schedule
 from .rundir import RunError, RunInterrupted, Terminated, stop_pending, CSVLog, check_out_dir, open_run_dir, record_sitting, prepare_run_dir, snapshot_ref, load_checkpoint, mark_done, finished, check_finished_logs
 from ..core.io import atomic_write, remove_stale_tmp, save_checkpoint
 
@@ -102,7 +101,7 @@ def _has_rows(log: CSVLog) -> bool:
     except RunError: return True
 
 def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog, progress: bool = True):
-    "Loop state and head-selection state from `out`'s checkpoint; logs put back as they were then."
+    "The loop state from `out`'s checkpoint, with the agent, the replay and the RNGs; logs put back as they were then."
     ckpt = out / "checkpoint.pt"
     if not ckpt.exists():  # killed before its first checkpoint (or copied without it): nothing durable, start again cleanly
         if progress and any(_has_rows(l) for l in (evals, trains)):
@@ -110,11 +109,12 @@ def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog, progress: b
                   "it starts again from frame 0 and rewrites them", file=sys.stderr)
         for f in (evals.path, trains.path, out / "head_selection.json"): f.unlink(missing_ok=True)
         evals.restore(""); trains.restore("")
-        return LoopState(), {"returns": [], "chosen": None}
+        return LoopState()
     c = load_checkpoint(ckpt)
     try:
-        agent.load_state_dict(c["agent"]); buffer.load_state_dict(c["buffer"]); set_rng_state(c["rng"])
-        st, heads = LoopState(**c["loop"]), json.loads(c["heads"])
+        sd = c["agent"] if "heads" not in c else {**c["agent"], "selection": json.loads(c["heads"])}  # before 2026-12-24
+        agent.load_state_dict(sd); buffer.load_state_dict(c["buffer"]); set_rng_state(c["rng"])
+        st = LoopState(**c["loop"])
     except (KeyError, TypeError, ValueError, RuntimeError) as e:
         raise RunError(f"{ckpt} does not fit this run ({type(e).__name__}); delete it and rerun the same command to "
                        f"start again from frame 0") from None
@@ -125,7 +125,7 @@ def _resume(out: Path, agent, buffer, evals: CSVLog, trains: CSVLog, progress: b
                                                    f"the log was damaged; delete {ckpt} to start again from frame 0")
             log.truncate(n)
     print(f"{out}: resuming from its checkpoint at frame {st.frame}", file=sys.stderr)  # after a stop, a rerun says where it goes on (--no-progress too)
-    return st, heads
+    return st
 
 def run(cfg: Config, # the full config (method, task or domain, seed)
         out, # run folder
@@ -162,12 +162,12 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
                              f"task {task} has ({obs_dim}, {action_dim})")
         agent = finetune_from_snapshot(snap, cfg, device=device)
     else: agent = AGENTS[cfg.method](obs_dim, action_dim, cfg, mode=mode, domain=domain, device=device)
-    steps_per_ep = _steps_per_episode(env, cfg)
-    if agent.update_horizon >= steps_per_ep:
-        raise ConfigError(f"{agent.horizon_setting}={agent.update_horizon}: an update samples {agent.update_horizon} consecutive steps, "
-                          f"and a {task} episode has only {steps_per_ep} agent steps; use a shorter one")
-    buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=agent.transition_fields(),
-                          per_alpha=agent.per_alpha, per_beta=cfg.model.per_beta)
+    steps_per_ep, spec = _steps_per_episode(env, cfg), agent.replay_spec()
+    if spec["horizon"] >= steps_per_ep:
+        raise ConfigError(f"{spec['horizon_setting']}={spec['horizon']}: an update samples {spec['horizon']} consecutive "
+                          f"steps, and a {task} episode has only {steps_per_ep} agent steps; use a shorter one")
+    buffer = ReplayBuffer(obs_dim, action_dim, cfg.model.buffer_capacity, device=device, extras=spec["extras"],
+                          per_alpha=spec["per_alpha"], per_beta=cfg.model.per_beta)
     extra = {"mode": mode, **({"snapshot": snapshot_ref(snapshot, out)} if snapshot else {}), **agent.run_info()}
     with open_run_dir(out):
         prepare_run_dir(out, cfg, extra)
@@ -178,9 +178,9 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
             return out
         remove_stale_tmp(out)
         evals, trains = CSVLog(out / "eval.csv"), CSVLog(out / "train.csv")
-        st, heads = _resume(out, agent, buffer, evals, trains, progress)
+        st = _resume(out, agent, buffer, evals, trains, progress)
         record_sitting(out, from_frame=st.frame)  # sittings.csv: when, from which frame, on what machine
-        loop = TrainLoop(cfg, out, mode, agent, buffer, env, eval_envs, task, evals, trains, st, heads, snapshot, progress)
+        loop = TrainLoop(cfg, out, mode, agent, buffer, env, eval_envs, task, evals, trains, st, snapshot, progress)
         return loop.run(stop_at_frame)
 
 
@@ -196,13 +196,12 @@ class TrainLoop:
                  task: str, # the training env's task
                  evals: CSVLog, trains: CSVLog, # eval.csv and train.csv
                  st: LoopState, # the counters (resumed)
-                 heads: dict, # head selection so far: {"returns": [...], "chosen": head or None} (resumed)
                  snapshot=None, # fine-tuning: the snapshot file (named in head_selection.json)
                  progress: bool = True, # a bar on a terminal, one line per episode in a log
                 ):
         self.cfg, self.out, self.mode, self.agent, self.buffer, self.env, self.eval_envs = cfg, out, mode, agent, buffer, env, eval_envs
         self.reward_free = mode == "pretrain"  # no task reward: snapshots instead of evaluations, phases in the log
-        self.evals, self.trains, self.st, self.heads, self.snapshot = evals, trains, st, heads, snapshot
+        self.evals, self.trains, self.st, self.snapshot = evals, trains, st, snapshot
         self.domain, self.steps_per_ep, self.budget = domain_of(task), _steps_per_episode(env, cfg), _budget(cfg, mode)
         self.ckpt = out / "checkpoint.pt"
         due = snapshot_schedule(cfg) if self.reward_free else []
@@ -215,15 +214,10 @@ class TrainLoop:
         self.t0, self.last_ckpt = time.time() - st.wall_s, st.frame
         self.metrics, self.n_upd = {}, 0  # this episode's summed update metrics and their count
 
-    @property
-    def selecting(self) -> bool:
-        "Whether the next episode is a zero-shot head-selection episode (the head is not chosen yet)."
-        return len(self.heads["returns"]) < self.agent.selection_episodes
-
     def checkpoint(self):
-        "Write `checkpoint.pt`: agent, replay, RNG states, counters, head selection and the logs so far."
+        "Write `checkpoint.pt`: agent (with its head selection), replay, RNG states, counters and the logs so far."
         save_checkpoint(self.ckpt, {"agent": self.agent.state_dict(), "buffer": self.buffer.state_dict(), "rng": rng_state(),
-                                    "loop": asdict(self.st), "heads": json.dumps(self.heads),
+                                    "loop": asdict(self.st),
                                     "logs": {"eval.csv": self.evals.text(), "train.csv": self.trains.text()}})
         self.last_ckpt = self.st.frame
 
@@ -231,7 +225,7 @@ class TrainLoop:
 @patch
 def evaluation_due(self: TrainLoop) -> bool:
     "An evaluation is due before the next episode (not in pre-training, not while the head is being selected)."
-    return not self.reward_free and self.st.frame >= self.st.next_eval and not self.selecting
+    return not self.reward_free and self.st.frame >= self.st.next_eval and not self.agent.selecting
 
 @patch
 def evaluation(self: TrainLoop):
@@ -249,22 +243,19 @@ def episode(self: TrainLoop) -> dict:
     "One training episode; its return, task reward (pre-training), phase, start time and frame, and whether it selected a head."
     agent, buffer, env, st = self.agent, self.buffer, self.env, self.st
     env.reseed(_episode_seed(self.cfg.seed, st.episode)); ts = env.reset()
-    agent.begin_episode(); buffer.start_episode(ts.observation)
-    agent.on_episode_start(st.frame)
-    ep = {"return": 0.0, "task_reward": 0.0, "phase": agent.episode_phase(st.frame), "selecting": self.selecting,
+    buffer.start_episode(ts.observation)
+    start = agent.start_episode(st.frame)  # the agent's phase, head and skill: its own business
+    ep = {"return": 0.0, "task_reward": 0.0, "phase": start.tag, "selecting": start.zero_shot,
           "t0": time.time(), "frame0": st.frame}
-    if ep["selecting"]: agent.use_head(len(self.heads["returns"]))  # head h's zero-shot episode
     self.metrics, self.n_upd = {}, 0
     for step in range(self.steps_per_ep):
-        agent.on_step(step)
-        a = agent.act(ts.observation, eval_mode=ep["selecting"], frame=st.frame,
-                      random=agent.seeds_randomly(st.frame, ep["selecting"]))
+        a = agent.episode_action(ts.observation, st.frame, step)
         ts = env.step(a)
         r = float(ts.reward or 0.0); ep["return"] += r
         ep["task_reward"] += float(getattr(env, "last_task_reward", 0.0) or 0.0)
-        buffer.add(a, r, ts.observation, tag=ep["phase"], **agent.transition_extras())
+        agent.observe(buffer, a, r, ts.observation)
         st.frame += env.action_repeat; self.bar.update(env.action_repeat)
-        if not ep["selecting"]: self.updates(step)
+        self.updates(step)
         if ts.last() or st.frame >= self.budget: break
     return ep
 
@@ -272,13 +263,12 @@ def episode(self: TrainLoop) -> dict:
 @patch
 def updates(self: TrainLoop, step: int, # the agent step just taken in this episode
            ):
-    "The updates due after agent step `step`: none, one, or (the first time, `seed_burst`) one per agent step so far."
+    "The updates the agent says are due after agent step `step` (`updates_due`), their metrics summed for the row."
     agent, st = self.agent, self.st
-    if not (st.frame >= agent.learning_starts and self.buffer.can_sample(agent.update_horizon)
-            and step % self.cfg.train.update_every_steps == 0): return
-    burst = agent.seed_burst and not st.seeding_done
+    due = agent.updates_due(st.frame, step, self.buffer, first=not st.seeding_done)
+    if not due: return
     st.seeding_done = True
-    for _ in range(max(1, st.frame // self.env.action_repeat) if burst else 1):  # TD-MPC: one per seed step
+    for _ in range(due):
         m = agent.update(self.buffer)
         if not m: continue  # the agent skipped this call
         st.updates += 1; self.n_upd += 1
@@ -286,23 +276,19 @@ def updates(self: TrainLoop, step: int, # the agent step just taken in this epis
 
 # %% ../../nbs/run/11_train.ipynb #7a1c0e0a
 @patch
-def head_selection(self: TrainLoop, ret: float, # the return of the selection episode just run
+def head_selection(self: TrainLoop, record: dict, # from the agent's `end_episode`: the returns and the chosen head
                   ):
-    "Keep a selection episode's return; after the last one, let the agent choose its head and write head_selection.json."
-    h = self.heads
-    h["returns"].append(ret)
-    if len(h["returns"]) < self.agent.selection_episodes: return
-    h["chosen"] = self.agent.choose_head(h["returns"]); self.agent.use_head(h["chosen"])
+    "Write head_selection.json: the zero-shot returns, the chosen head, the frame and the snapshot."
     atomic_write(self.out / "head_selection.json", json.dumps(
-        {"zero_shot_returns": h["returns"], "chosen_head": h["chosen"], "frames": self.st.frame,
-         "snapshot": snapshot_ref(self.snapshot, self.out)}, indent=2))
+        {**record, "frames": self.st.frame, "snapshot": snapshot_ref(self.snapshot, self.out)}, indent=2))
 
 # %% ../../nbs/run/11_train.ipynb #7a1c0e0c
 @patch
 def end_episode(self: TrainLoop, ep: dict, # from `TrainLoop.episode`
                ) -> bool:
-    "Log the episode, write the snapshots due; whether a checkpoint is due."
+    "The agent ends the episode (a finished head selection is written); log it, write the snapshots due; checkpoint due?"
     st = self.st
+    if (record := self.agent.end_episode(ep["return"])): self.head_selection(record)
     fps = (st.frame - ep["frame0"]) / max(time.time() - ep["t0"], 1e-9)
     row = {"frame": st.frame, "episode": st.episode, "episode_return": round(ep["return"], 3), "fps": round(fps, 1),
            "updates": st.updates, "head": self.agent.head}
@@ -328,7 +314,6 @@ def run(self: TrainLoop, stop_at_frame: int | None = None, # stop (as if killed)
             if (stop := stop_pending()): raise stop()  # Ctrl-C or SIGTERM whose first exception was caught on the way (`stop_pending`)
             if self.evaluation_due(): self.evaluation()
             ep = self.episode()
-            if ep["selecting"]: self.head_selection(ep["return"])
             if self.end_episode(ep):
                 self.checkpoint()
                 if stop_at_frame is not None and stop_at_frame <= st.frame < self.budget:
