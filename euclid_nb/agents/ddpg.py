@@ -17,8 +17,8 @@ from .snapshot import (SnapshotError, check_state_dict, explore_entry, explore_r
                                        register_kind, validate_snapshot)
 
 # %% auto #0
-__all__ = ['DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update', 'ICMRepresentation', 'DDPGAgent',
-           'finetune_ddpg_agent']
+__all__ = ['DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update', 'ICMRepresentation', 'ddpg_networks',
+           'DDPGAgent', 'finetune_ddpg_agent']
 
 # %% ../../nbs/agents/10_ddpg.ipynb #bdd54183
 class DDPGActor(nn.Module):
@@ -94,6 +94,18 @@ class ICMRepresentation(nn.Module):
         return fwd + bwd, {"icm_forward_error": fwd.item(), "icm_backward_error": bwd.item()}
 
 # %% ../../nbs/agents/10_ddpg.ipynb #97c7ab48
+def ddpg_networks(obs_dim: int, action_dim: int, cfg: Config, mode: str) -> dict:
+    "The networks a `DDPGAgent` with these settings holds: APT's ICM and the intrinsic module (or None), actor, critic."
+    c, method = cfg.ddpg, cfg.explore.method
+    icm = ICMRepresentation(obs_dim, action_dim, c.hidden_dim, cfg.explore.apt_rep_dim) \
+        if mode == "pretrain" and method == "apt" and c.apt_icm else None
+    feat_dim = cfg.explore.apt_rep_dim if icm is not None else obs_dim
+    explore = make_intrinsic(method, feat_dim, action_dim, cfg.explore) \
+        if mode == "pretrain" or (mode == "finetune" and method in SKILL_METHODS) else None
+    width = obs_dim + (explore.skill_dim if explore is not None else 0)
+    return {"icm": icm, "explore": explore, "actor": DDPGActor(width, action_dim, c.hidden_dim),
+            "critic": DDPGCritic(width, action_dim, c.hidden_dim)}
+
 class DDPGAgent(LoopAgent):
     "URLB's DDPG agent on states, with an optional intrinsic reward and skill (the model-free baselines)."
     def __init__(self, obs_dim: int, # flat observation size
@@ -104,17 +116,11 @@ class DDPGAgent(LoopAgent):
                  device: str = "cpu"):
         self.obs_dim, self.action_dim, self.cfg, self.mode = obs_dim, action_dim, cfg, check_mode(mode)
         self.domain, self.device = domain, device
-        c, method = cfg.ddpg, cfg.explore.method
-        self.icm = None
-        if mode == "pretrain" and method == "apt" and c.apt_icm:
-            self.icm = ICMRepresentation(obs_dim, action_dim, c.hidden_dim, cfg.explore.apt_rep_dim).to(device)
-            self.icm_opt = adam(self.icm.parameters(), lr=cfg.explore.lr)
-        feat_dim = cfg.explore.apt_rep_dim if self.icm is not None else obs_dim
-        self.explore = make_intrinsic(method, feat_dim, action_dim, cfg.explore).to(device) \
-            if mode == "pretrain" or (mode == "finetune" and method in SKILL_METHODS) else None
+        c = cfg.ddpg
+        nets = {k: v if v is None else v.to(device) for k, v in ddpg_networks(obs_dim, action_dim, cfg, mode).items()}
+        self.icm, self.explore, self.actor, self.critic = nets["icm"], nets["explore"], nets["actor"], nets["critic"]
+        if self.icm is not None: self.icm_opt = adam(self.icm.parameters(), lr=cfg.explore.lr)
         self.skill_dim = self.explore.skill_dim if self.explore is not None else 0
-        self.actor = DDPGActor(obs_dim + self.skill_dim, action_dim, c.hidden_dim).to(device)
-        self.critic = DDPGCritic(obs_dim + self.skill_dim, action_dim, c.hidden_dim).to(device)
         self.critic_target = DDPGCritic(obs_dim + self.skill_dim, action_dim, c.hidden_dim).to(device)
         self.critic_target.load_state_dict(self.critic.state_dict()); self.critic_target.requires_grad_(False)
         self.actor_opt = adam(self.actor.parameters(), lr=c.lr)
@@ -307,12 +313,13 @@ def snapshot(self: DDPGAgent, frames: int = 0, # pre-training frames so far
                          explore=explore_entry(self.explore, self.cfg))
 
 def _reference(header: dict) -> dict:
-    "The modules a `ddpg` snapshot's entries must fit: those of the pre-training agent its config builds."
-    ref = DDPGAgent(header["obs_dim"], header["action_dim"], header["config"], mode="pretrain", domain=header["domain"])
-    if header["skill_dim"] != ref.skill_dim:
+    "The modules a `ddpg` snapshot's entries must fit: its pre-training's networks, on the meta device (shapes, no memory)."
+    with torch.device("meta"): nets = ddpg_networks(header["obs_dim"], header["action_dim"], header["config"], "pretrain")
+    skill_dim = nets["explore"].skill_dim if nets["explore"] is not None else 0
+    if header["skill_dim"] != skill_dim:
         raise SnapshotError(f"skill_dim {header['skill_dim']} but its config's explore.method "
-                            f"{header['config'].explore.method} has {ref.skill_dim}")
-    return {"actor": ref.actor, "critic": ref.critic, "icm": ref.icm, "explore": explore_reference(header, ref.explore)}
+                            f"{header['config'].explore.method} has {skill_dim}")
+    return {**nets, "explore": explore_reference(header, nets["explore"])}
 
 # %% ../../nbs/agents/10_ddpg.ipynb #8dbf0945
 def finetune_ddpg_agent(snap: dict, # from `euclid_nb.agents.snapshot.read_snapshot` (validated here if its config is still JSON)

@@ -20,8 +20,8 @@ from .base import LoopAgent, check_mode, select_head
 from .snapshot import explore_entry, explore_reference, make_snapshot, register_kind, validate_snapshot
 
 # %% auto #0
-__all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'Agent', 'pre_tanh_penalty', 'phase_at',
-           'paired_policies', 'finetune_agent']
+__all__ = ['REUSABLE', 'pretrain_policy_std', 'single_head_diversity', 'latent_dim_for', 'euclid_networks', 'Agent',
+           'pre_tanh_penalty', 'phase_at', 'paired_policies', 'finetune_agent']
 
 # %% ../../nbs/agents/09_euclid.ipynb #1c8956c4
 def pretrain_policy_std(cfg: Config) -> float:
@@ -39,6 +39,13 @@ def latent_dim_for(cfg: Config, domain: str) -> int:
     "EUCLID's latent size: 50, humanoid 100 (Table 5)."
     return cfg.model.latent_dim_humanoid if domain == "humanoid" else cfg.model.latent_dim
 
+def euclid_networks(obs_dim: int, action_dim: int, cfg: Config, mode: str, domain: str) -> tuple:
+    "The intrinsic module (None where the agent has none) and the TOLD model an `Agent` with these settings holds."
+    explore = make_intrinsic(cfg.explore.method, latent_dim_for(cfg, domain), action_dim, cfg.explore) \
+        if mode == "pretrain" or cfg.explore.method in SKILL_METHODS else None
+    cond = explore.skill_dim if explore is not None else 0
+    return explore, TOLD(obs_dim, action_dim, cfg.model, latent_dim=latent_dim_for(cfg, domain), cond_dim=cond)
+
 class Agent(LoopAgent):
     "TD-MPC / EUCLID agent: TOLD world model, MPPI mixture planner, optional intrinsic reward and policy ensemble."
     def __init__(self, obs_dim: int, # flat observation size
@@ -51,10 +58,8 @@ class Agent(LoopAgent):
         self.domain, self.device = domain, device
         self.action_repeat = frames_per_step(cfg.method, domain, cfg.env.action_repeat)  # frames per agent step: the one rule
         m = cfg.model
-        self.explore = make_intrinsic(cfg.explore.method, latent_dim_for(cfg, domain), action_dim, cfg.explore).to(device) \
-            if mode == "pretrain" or cfg.explore.method in SKILL_METHODS else None
+        self.explore, self.model = (x if x is None else x.to(device) for x in euclid_networks(obs_dim, action_dim, cfg, mode, domain))
         self.skill_dim = self.explore.skill_dim if self.explore is not None else 0
-        self.model = TOLD(obs_dim, action_dim, m, latent_dim=latent_dim_for(cfg, domain), cond_dim=self.skill_dim).to(device)
         lr = m.lr_pretrain if mode == "pretrain" else m.lr_finetune
         self.precision = resolve_precision(cfg.train.precision, device)  # fp32 | bf16 forward passes
         self.learner = TOLDLearner(self.model, m, lr=lr, precision=self.precision)
@@ -287,9 +292,10 @@ def _frames_ok(snap: dict) -> str | None:
     return f"must be a list of {snap['num_phases']} frames (ints from 0 to {snap['frames']}, or null), got {v!r}"
 
 def _reference(header: dict) -> dict:
-    "The modules a `euclid` snapshot's entries must fit: those of the pre-training agent its config builds."
-    ref = Agent(header["obs_dim"], header["action_dim"], header["config"], mode="pretrain", domain=header["domain"])
-    return {"model": ref.model, "policies": [ref.model.policy] * header["num_phases"], "explore": explore_reference(header, ref.explore)}
+    "The modules a `euclid` snapshot's entries must fit: its pre-training's networks, on the meta device (shapes, no memory)."
+    with torch.device("meta"):
+        explore, model = euclid_networks(header["obs_dim"], header["action_dim"], header["config"], "pretrain", header["domain"])
+    return {"model": model, "policies": [model.policy] * header["num_phases"], "explore": explore_reference(header, explore)}
 
 # %% ../../nbs/agents/09_euclid.ipynb #dd608c0e
 REUSABLE = {"encoder": "reuse_encoder", "dynamics": "reuse_dynamics", "reward": "reuse_reward", "critic": "reuse_critic"}
