@@ -192,8 +192,8 @@ def update(self: Agent, buffer, # a `ReplayBuffer`
             earlier = self.policies.means(z) if c is None else self.policies.means(z, c)
             seen["earlier"] = earlier  # measured at alpha = 0 too: the control of the diversity study
             if pt.alpha <= 0: return loss
-            return loss + diversity_loss(mu, earlier, pretrain_policy_std(self.cfg), pt.alpha, sign=pt.diversity_sign,
-                                         measure=pt.diversity_measure)
+            std = pt.diversity_std or pretrain_policy_std(self.cfg)  # the measure's kernel: the policies' std unless set wider
+            return loss + diversity_loss(mu, earlier, std, pt.alpha, sign=pt.diversity_sign, measure=pt.diversity_measure)
         metrics.update(self.learner.update(batch, reward=reward, head=head, cond=cond, policy_extra_loss=extra))
         if batch.weight is not None: buffer.update_priorities(batch.index, self.learner.last_priority)
         # how the live policy sits: the share of saturated actions, the squared distance to each earlier policy's mean

@@ -91,6 +91,7 @@ class PretrainConfig:
     diversity_sign: int = 1  # +1: push policy h away from the earlier policies (the paper's stated intent); -1: the equation as printed
     diversity_states: str = "data"  # data: Eq. 5's s ~ D, the batch's B sampled states; rollout: all H+1 rollout latents of the batch
     diversity_measure: str = "hellinger"  # hellinger: the mean squared Hellinger distance, bounded in [0, 1], no gain from parting further once apart (nbs/31); kl: Eq. 5, unbounded, drives the policies into the corners of the action box
+    diversity_std: float = 0.0  # >0: the Gaussians' std in the diversity measure (a wider kernel: the Hellinger term still pulls at distances ~2x it); 0: policy_std
     policy_std: float = 0.2  # the policies' Gaussian std in pre-training: acting, TD target, actor update and the KL (URLB's DDPG: 0.2, clip model.policy_noise_clip); 0: model.policy_noise
     q_scale: str = "running"  # running: the actor's Q term divided by a running (p95 - p5) spread of Q, so alpha * KL meets it at the same order; none: raw Q (the paper's Eq. 5 as printed)
     q_scale_tau: float = 0.01  # EMA rate of the running Q spread (TD-MPC2's RunningScale)
@@ -212,7 +213,7 @@ _UNIT = {"model": ["rho", "gamma", "tau", "per_alpha", "per_beta"], "pretrain": 
 _POSITIVE = {"model": ["grad_clip", "lr_pretrain", "lr_finetune"], "planner": ["temperature", "min_std", "max_std"],
              "explore": ["cic_temperature", "lr"], "ddpg": ["lr", "std"]}
 _NONNEG = {"model": ["reward_coef", "consistency_coef", "value_coef", "policy_noise", "policy_noise_clip"],
-           "pretrain": ["alpha", "policy_std", "q_scale_floor", "pre_tanh_limit"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
+           "pretrain": ["alpha", "policy_std", "diversity_std", "q_scale_floor", "pre_tanh_limit"], "ddpg": ["std_clip"], "explore": ["cic_knn_clip"]}
 
 def _check(ok, key, msg):
     if not ok: raise ConfigError(f"{key}: {msg}")
