@@ -15,6 +15,7 @@ from ..core.envs import make_env, PRETRAIN_TASKS
 from ..core.multihead import MultiHeadDynamics
 from ..agents.snapshot import read_snapshot
 from ..agents.euclid import Agent, paired_policies, pretrain_policy_std
+from ..agents.ddpg import DDPGAgent
 
 # %% auto #0
 __all__ = ['rollout_policy', 'head_errors', 'inspect_snapshot', 'format_inspection']
@@ -70,6 +71,34 @@ def _pairing(snap) -> str:
     if "policy_frames" in snap: return how
     return "end (rebuilt: a start snapshot from before 2026-12-24)" if how == "start" else how
 
+@torch.no_grad()
+def _inspect_ddpg(snap: dict, snapshot, episodes: int, seed: int) -> dict:
+    "A DDPG snapshot's one policy (its actor) on its own noisy rollouts: saturation and pre-tanh size; no dynamics heads."
+    cfg, domain = snap["config"], snap["domain"]
+    set_seed(seed)
+    agent = DDPGAgent(snap["obs_dim"], snap["action_dim"], cfg, mode="pretrain", domain=domain)
+    agent.actor.load_state_dict(snap["actor"])
+    if agent.explore is not None and snap["explore"] is not None: agent.explore.load_state_dict(snap["explore"])
+    agent.skill = agent.explore.fixed_finetune_skill() if agent.skill_dim else None
+    env = make_env(PRETRAIN_TASKS[domain], seed=seed, action_repeat=1, reward_free=True)  # DDPG acts on every frame
+    cut, xs = cfg.env.episode_frames or -1, []  # -1: the task's own time limit
+    for _ in range(episodes):
+        ts, n = env.reset(), 0
+        while not ts.last() and n != cut:
+            x = _ddpg_input(agent, torch.as_tensor(ts.observation, dtype=torch.float32)[None]); xs.append(x)
+            ts, n = env.step(agent.act(ts.observation)), n + 1  # with the pre-training noise (`ddpg.std`)
+    u = agent.actor.policy(agent.actor.trunk(torch.cat(xs)))
+    return {"snapshot": str(snapshot), "domain": domain, "frames": snap["frames"], "num_heads": 0,
+            "pairing": "one policy (DDPG)", "rollouts": {"task": PRETRAIN_TASKS[domain], "episodes": episodes, "seed": seed,
+                                                          "noise_std": cfg.ddpg.std, "steps": len(xs)}, "horizon": 0,
+            "policies": [{"head": 0, "taken_at_frame": snap["frames"], "action_distance": None,
+                          "saturated": round((u.tanh().abs() > 0.95).float().mean().item(), 4),
+                          "pre_tanh_median": round(u.abs().median().item(), 3)}], "heads": []}
+
+def _ddpg_input(agent, obs):
+    "The actor's input: the observation, and the fixed skill for DIAYN / CIC."
+    return obs if agent.skill is None else torch.cat([obs, agent.skill.expand(obs.shape[0], -1)], -1)
+
 def inspect_snapshot(snapshot, # a pre-training snapshot file of kind `euclid`
                      episodes: int = 1, # rollouts per policy
                      seed: int = 0, # env and noise seed
@@ -78,8 +107,9 @@ def inspect_snapshot(snapshot, # a pre-training snapshot file of kind `euclid`
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes < 1:
         raise ValueError(f"episodes must be an int >= 1, got {episodes!r}")
     snap = read_snapshot(snapshot)
+    if snap["kind"] == "ddpg": return _inspect_ddpg(snap, snapshot, episodes, seed)
     if snap["kind"] != "euclid":
-        raise ValueError(f"{snapshot}: inspect reads EUCLID / TD-MPC pre-training snapshots; this one is of kind {snap['kind']!r}")
+        raise ValueError(f"{snapshot}: inspect reads EUCLID, TD-MPC and DDPG pre-training snapshots; this one is of kind {snap['kind']!r}")
     cfg, domain = snap["config"], snap["domain"]
     set_seed(seed)
     agent = Agent(snap["obs_dim"], snap["action_dim"], cfg, mode="pretrain", domain=domain)
@@ -136,6 +166,7 @@ def format_inspection(res: dict, # from `inspect_snapshot`
     for p in pol:
         d = "-" if p["action_distance"] is None else f"{p['action_distance']:.3f}"
         lines.append(f"{p['head']:>6}  {str(p['taken_at_frame']):>15}  {p['saturated']:>9.3f}  {p['pre_tanh_median']:>17.2f}  {d:>8}")
+    if not heads: return "\n".join(lines + ["no dynamics model (a DDPG snapshot): no head x policy-data table"])
     cols = len(pol)
     best = [min(range(len(heads)), key=lambda h: heads[h]["consistency_mse"][j]) for j in range(cols)]
     lines.append(f"one-step consistency error (rows: heads; columns: each policy's data; * lowest in its column; "
