@@ -9,6 +9,7 @@ import copy
 from typing import Callable
 import torch
 import torch.nn as nn
+from fastcore.basics import patch
 from .config import ModelConfig
 from .nets import mlp, EnsembleMLP, orthogonal_init, zero_last_layer, adam, autocast
 from .multihead import MultiHeadDynamics, check_heads
@@ -115,7 +116,7 @@ class TOLD(nn.Module):
         x = mu + eps
         return x - x.detach() + x.clamp(-1, 1).detach()
 
-# %% ../../nbs/core/05_told.ipynb #a16d58f6
+# %% ../../nbs/core/05_told.ipynb #0f42e50a
 def _cond_steps(cond: torch.Tensor | None, H: int) -> torch.Tensor | None:
     "cond as `[H+1, B, c]` (or `[H+1, 1, c]` for a `[c]` cond): a `[B, c]` or `[c]` cond is the same at every step."
     if cond is None or cond.dim() == 3: return cond
@@ -136,6 +137,7 @@ class RunningScale:
         self.value = self.value.to(x.device).lerp(torch.clamp(q[1] - q[0], min=self.floor), self.tau)
         return self.value
 
+# %% ../../nbs/core/05_told.ipynb #53aaebb0
 class TOLDLearner:
     "Optimises a `TOLD`: the TOLD loss on the model (not the policy), the policy loss on the policy, the EMA target."
     def __init__(self, model: TOLD, # the online model (updated in place)
@@ -169,96 +171,10 @@ class TOLDLearner:
         for opt in (self.optim, self.pi_optim):
             for g in opt.param_groups: g["lr"] = lr
 
-    def update_model(self, batch: Batch, # sub-trajectories (obs [H+1,B,obs], action [H,B,A], reward [H,B])
-                     reward: torch.Tensor | None = None, # [H, B] rewards to use instead of batch.reward (intrinsic)
-                     head: int | torch.Tensor | None = None, # dynamics head: int or LongTensor [B] (None: 0)
-                     cond: torch.Tensor | None = None, # pi/Q conditioning: [H+1, B, c] or [B, c]
-                    ) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
-        "One Adam step on the TOLD loss; returns (metrics as 0-d tensors, detached rollout latents [H+1, B, latent])."
-        cfg, m, tgt = self.cfg, self.model, self.target
-        if batch.obs.device != self.device: batch = batch.to(self.device)
-        H, B = batch.horizon, batch.batch_size
-        r = batch.reward if reward is None else reward.to(self.device)
-        if r.shape != (H, B): raise ValueError(f"reward: expected shape {(H, B)}, got {tuple(r.shape)}")
-        head = 0 if head is None else head
-        if torch.is_tensor(head) and head.dim() > 0:
-            if head.shape != (B,): raise ValueError(f"head: expected shape ({B},), got {tuple(head.shape)}")
-            check_heads(head, m.num_heads); head = head.to(self.device)
-        cond = _cond_steps(None if cond is None else cond.to(self.device), H)
-        c_now, c_next = (None, None) if cond is None else (cond[:-1], cond[1:])
-        with autocast(self.precision, self.device):  # networks in bf16 if asked; every loss below in fp32
-            with torch.no_grad():
-                z_target = tgt.encode(batch.obs[1:])  # consistency targets h_-(s_{t+1})
-                z_next = m.encode(batch.obs[1:])  # TD-MPC: online encoder + online (noisy) policy + target Q
-                a_next = m.pi(z_next, self.policy_std, c_next, generator=self.generator)
-                y = r + cfg.gamma * torch.min(*tgt.Q(z_next, a_next, c_next)).float()  # [H, B]
-            z = m.encode(batch.obs[0])
-            z_roll = [z]
-            for t in range(H): z_roll.append(m.next(z_roll[-1], batch.action[t], head))  # latent rollout (sequential)
-            z_roll = torch.stack(z_roll)  # [H+1, B, latent], differentiable
-            q1, q2 = m.Q(z_roll[:-1], batch.action, c_now)  # all H steps in one batched call each
-            r_hat = m.reward(z_roll[:-1], batch.action)
-        z_roll, z_target, q1, q2, r_hat = (x.float() for x in (z_roll, z_target, q1, q2, r_hat))
-        w = (cfg.rho ** torch.arange(H, device=self.device, dtype=z.dtype))[:, None]  # rho^t
-        cons = (w * (z_roll[1:] - z_target).pow(2).mean(-1)).sum(0)  # [B]
-        rew = (w * (r_hat - r).pow(2)).sum(0)
-        val = (w * ((q1 - y).pow(2) + (q2 - y).pow(2))).sum(0)
-        zs = z_roll.detach()
-        total = (cfg.consistency_coef * cons.clamp(max=1e4) + cfg.reward_coef * rew.clamp(max=1e4)
-                 + cfg.value_coef * val.clamp(max=1e4))  # [B]
-        if batch.weight is not None:  # prioritized replay (TD-MPC): importance-weighted loss, new priorities = L1 TD errors
-            total = total * batch.weight.to(total)
-            self.last_priority = (w * ((q1 - y).abs() + (q2 - y).abs())).sum(0).clamp(max=1e4).detach()
-        total = total.mean()
-        self.optim.zero_grad(set_to_none=True)
-        (total / H).backward()  # TD-MPC scales the gradient by 1/H
-        grad_norm = torch.nn.utils.clip_grad_norm_(self.model_params, cfg.grad_clip)
-        self.optim.step()
-        metrics = {"consistency_loss": cons.mean().detach(), "reward_loss": rew.mean().detach(),
-                   "value_loss": val.mean().detach(), "total_loss": total.detach(), "grad_norm": grad_norm,
-                   "td_target": y.mean()}
-        return metrics, zs
-
-    def update_pi(self, zs: torch.Tensor, # latents [T, B, latent] (detached here)
-                  cond: torch.Tensor | None = None, # [T, B, c] or [B, c]
-                  policy_extra_loss: Callable[[torch.Tensor], torch.Tensor] | None = None, # f(zs) -> scalar, added to the loss
-                 ) -> dict[str, torch.Tensor]:
-        "One Adam step of the policy on sum_t rho^t mean_B[-min Q(z_t, pi(z_t))] (+ the extra loss); Q is not updated."
-        cfg, m = self.cfg, self.model
-        zs = zs.detach().to(self.device)
-        cond = _cond_steps(None if cond is None else cond.to(self.device), zs.shape[0] - 1)
-        with autocast(self.precision, self.device):
-            a = m.pi(zs, self.policy_std, cond, generator=self.generator)
-            q = torch.min(*m.Q(zs, a, cond)).float()
-            if self.q_scale is not None: q = q / self.q_scale.update(q)
-            extra = torch.as_tensor(policy_extra_loss(zs) if policy_extra_loss is not None else 0.0, device=self.device).float()
-        w = cfg.rho ** torch.arange(zs.shape[0], device=self.device, dtype=zs.dtype)
-        q_loss = (-q.mean(1) * w).sum()
-        self.pi_optim.zero_grad(set_to_none=True)
-        (q_loss + extra).backward(inputs=self.pi_params)  # gradients reach the policy only: Q, encoder etc. untouched
-        grad_norm = torch.nn.utils.clip_grad_norm_(self.pi_params, cfg.grad_clip)
-        self.pi_optim.step()
-        out = {"pi_loss": q_loss.detach(), "pi_extra_loss": extra.detach(), "pi_grad_norm": grad_norm}
-        if self.q_scale is not None: out["pi_q_scale"] = self.q_scale.value.clone()
-        return out
-
     @torch.no_grad()
     def update_target(self):
         "EMA step of the target model: theta_- <- (1 - tau) theta_- + tau theta."
         for p, pt in zip(self.model.parameters(), self.target.parameters()): pt.lerp_(p, self.cfg.tau)
-
-    def update(self, batch: Batch,
-               reward: torch.Tensor | None = None, # [H, B] rewards replacing batch.reward
-               head: int | torch.Tensor | None = None, # dynamics head(s) for the rollout (EUCLID pre-training: batch.tag)
-               cond: torch.Tensor | None = None, # [H+1, B, c] or [B, c] conditioning for pi and Q
-               policy_extra_loss: Callable[[torch.Tensor], torch.Tensor] | None = None, # f(detached zs [H+1,B,latent]) -> scalar
-              ) -> dict[str, float]:
-        "One TD-MPC update: model step, policy step on the rollout latents, EMA target every `target_update_every` updates."
-        metrics, zs = self.update_model(batch, reward, head, cond)
-        metrics.update(self.update_pi(zs, cond, policy_extra_loss))
-        self.updates += 1
-        if self.updates % self.cfg.target_update_every == 0: self.update_target()
-        return dict(zip(metrics, torch.stack(list(metrics.values())).tolist()))  # one device sync
 
     def state_dict(self) -> dict:
         "Model, target, both optimisers, the update counter and the noise RNG state."
@@ -273,3 +189,98 @@ class TOLDLearner:
         self.optim.load_state_dict(sd["optim"]); self.pi_optim.load_state_dict(sd["pi_optim"])
         self.updates = int(sd["updates"]); self.generator.set_state(sd["rng"].cpu())
         if self.q_scale is not None and "q_scale" in sd: self.q_scale.value = sd["q_scale"].clone()
+
+# %% ../../nbs/core/05_told.ipynb #1f24a1b8
+@patch
+def update_model(self: TOLDLearner, batch: Batch, # sub-trajectories (obs [H+1,B,obs], action [H,B,A], reward [H,B])
+                 reward: torch.Tensor | None = None, # [H, B] rewards to use instead of batch.reward (intrinsic)
+                 head: int | torch.Tensor | None = None, # dynamics head: int or LongTensor [B] (None: 0)
+                 cond: torch.Tensor | None = None, # pi/Q conditioning: [H+1, B, c] or [B, c]
+                ) -> tuple[dict[str, torch.Tensor], torch.Tensor]:
+    "One Adam step on the TOLD loss; returns (metrics as 0-d tensors, detached rollout latents [H+1, B, latent])."
+    cfg, m, tgt = self.cfg, self.model, self.target
+    if batch.obs.device != self.device: batch = batch.to(self.device)
+    H, B = batch.horizon, batch.batch_size
+    r = batch.reward if reward is None else reward.to(self.device)
+    if r.shape != (H, B): raise ValueError(f"reward: expected shape {(H, B)}, got {tuple(r.shape)}")
+    head = 0 if head is None else head
+    if torch.is_tensor(head) and head.dim() > 0:
+        if head.shape != (B,): raise ValueError(f"head: expected shape ({B},), got {tuple(head.shape)}")
+        check_heads(head, m.num_heads); head = head.to(self.device)
+    cond = _cond_steps(None if cond is None else cond.to(self.device), H)
+    c_now, c_next = (None, None) if cond is None else (cond[:-1], cond[1:])
+    with autocast(self.precision, self.device):  # networks in bf16 if asked; every loss below in fp32
+        with torch.no_grad():
+            z_target = tgt.encode(batch.obs[1:])  # consistency targets h_-(s_{t+1})
+            z_next = m.encode(batch.obs[1:])  # TD-MPC: online encoder + online (noisy) policy + target Q
+            a_next = m.pi(z_next, self.policy_std, c_next, generator=self.generator)
+            y = r + cfg.gamma * torch.min(*tgt.Q(z_next, a_next, c_next)).float()  # [H, B]
+        z = m.encode(batch.obs[0])
+        z_roll = [z]
+        for t in range(H): z_roll.append(m.next(z_roll[-1], batch.action[t], head))  # latent rollout (sequential)
+        z_roll = torch.stack(z_roll)  # [H+1, B, latent], differentiable
+        q1, q2 = m.Q(z_roll[:-1], batch.action, c_now)  # all H steps in one batched call each
+        r_hat = m.reward(z_roll[:-1], batch.action)
+    z_roll, z_target, q1, q2, r_hat = (x.float() for x in (z_roll, z_target, q1, q2, r_hat))
+    w = (cfg.rho ** torch.arange(H, device=self.device, dtype=z.dtype))[:, None]  # rho^t
+    cons = (w * (z_roll[1:] - z_target).pow(2).mean(-1)).sum(0)  # [B]
+    rew = (w * (r_hat - r).pow(2)).sum(0)
+    val = (w * ((q1 - y).pow(2) + (q2 - y).pow(2))).sum(0)
+    zs = z_roll.detach()
+    total = (cfg.consistency_coef * cons.clamp(max=1e4) + cfg.reward_coef * rew.clamp(max=1e4)
+             + cfg.value_coef * val.clamp(max=1e4))  # [B]
+    if batch.weight is not None:  # prioritized replay (TD-MPC): importance-weighted loss, new priorities = L1 TD errors
+        total = total * batch.weight.to(total)
+        self.last_priority = (w * ((q1 - y).abs() + (q2 - y).abs())).sum(0).clamp(max=1e4).detach()
+    total = total.mean()
+    self.optim.zero_grad(set_to_none=True)
+    (total / H).backward()  # TD-MPC scales the gradient by 1/H
+    grad_norm = torch.nn.utils.clip_grad_norm_(self.model_params, cfg.grad_clip)
+    self.optim.step()
+    metrics = {"consistency_loss": cons.mean().detach(), "reward_loss": rew.mean().detach(),
+               "value_loss": val.mean().detach(), "total_loss": total.detach(), "grad_norm": grad_norm,
+               "td_target": y.mean()}
+    return metrics, zs
+
+
+# %% ../../nbs/core/05_told.ipynb #edd5b912
+@patch
+def update_pi(self: TOLDLearner, zs: torch.Tensor, # latents [T, B, latent] (detached here)
+              cond: torch.Tensor | None = None, # [T, B, c] or [B, c]
+              policy_extra_loss: Callable[[torch.Tensor], torch.Tensor] | None = None, # f(zs) -> scalar, added to the loss
+             ) -> dict[str, torch.Tensor]:
+    "One Adam step of the policy on sum_t rho^t mean_B[-min Q(z_t, pi(z_t))] (+ the extra loss); Q is not updated."
+    cfg, m = self.cfg, self.model
+    zs = zs.detach().to(self.device)
+    cond = _cond_steps(None if cond is None else cond.to(self.device), zs.shape[0] - 1)
+    with autocast(self.precision, self.device):
+        a = m.pi(zs, self.policy_std, cond, generator=self.generator)
+        q = torch.min(*m.Q(zs, a, cond)).float()
+        if self.q_scale is not None: q = q / self.q_scale.update(q)
+        extra = torch.as_tensor(policy_extra_loss(zs) if policy_extra_loss is not None else 0.0, device=self.device).float()
+    w = cfg.rho ** torch.arange(zs.shape[0], device=self.device, dtype=zs.dtype)
+    q_loss = (-q.mean(1) * w).sum()
+    self.pi_optim.zero_grad(set_to_none=True)
+    (q_loss + extra).backward(inputs=self.pi_params)  # gradients reach the policy only: Q, encoder etc. untouched
+    grad_norm = torch.nn.utils.clip_grad_norm_(self.pi_params, cfg.grad_clip)
+    self.pi_optim.step()
+    out = {"pi_loss": q_loss.detach(), "pi_extra_loss": extra.detach(), "pi_grad_norm": grad_norm}
+    if self.q_scale is not None: out["pi_q_scale"] = self.q_scale.value.clone()
+    return out
+
+
+# %% ../../nbs/core/05_told.ipynb #242b73e4
+@patch
+def update(self: TOLDLearner, batch: Batch,
+           reward: torch.Tensor | None = None, # [H, B] rewards replacing batch.reward
+           head: int | torch.Tensor | None = None, # dynamics head(s) for the rollout (EUCLID pre-training: batch.tag)
+           cond: torch.Tensor | None = None, # [H+1, B, c] or [B, c] conditioning for pi and Q
+           policy_extra_loss: Callable[[torch.Tensor], torch.Tensor] | None = None, # f(detached zs [H+1,B,latent]) -> scalar
+          ) -> dict[str, float]:
+    "One TD-MPC update: model step, policy step on the rollout latents, EMA target every `target_update_every` updates."
+    metrics, zs = self.update_model(batch, reward, head, cond)
+    metrics.update(self.update_pi(zs, cond, policy_extra_loss))
+    self.updates += 1
+    if self.updates % self.cfg.target_update_every == 0: self.update_target()
+    return dict(zip(metrics, torch.stack(list(metrics.values())).tolist()))  # one device sync
+
