@@ -6,6 +6,7 @@
 from __future__ import annotations
 import functools, time, warnings
 import torch
+from fastcore.basics import patch
 import torch.nn as nn
 from .config import PlannerConfig
 from .nets import mlp, orthogonal_init, autocast
@@ -104,7 +105,7 @@ def policy_trajectories(model, # world model with `next` and `pi`
         if t < horizon - 1: zp = model.next(zp, acts[-1], head)
     return torch.stack(acts).view(horizon, B, num, -1)
 
-# %% ../../nbs/core/08_planner.ipynb #5170d130
+# %% ../../nbs/core/08_planner.ipynb #f2293633
 class Planner:
     "TD-MPC's MPPI planner with EUCLID's policy-trajectory mixture; `plan` returns actions `[B, action_dim]` in [-1, 1]."
     def __init__(self, cfg: PlannerConfig, # iterations, horizon, samples, elites, temperature, momentum, stds, schedules
@@ -146,62 +147,67 @@ class Planner:
         "The last plan's sigma, `[B, L, action_dim]` (None after `reset`)."
         return None if self._std is None else self._std.transpose(0, 1)
 
-    def init_mean(self, B: int, # latents
-                  L: int, # horizon of this plan
-                  device=None, dtype=torch.float32) -> torch.Tensor:
-        "The initial mean `[B, L, action_dim]`: the last plan's mean shifted by one step, zeros where it has none."
-        mu = torch.zeros(L, B, self.action_dim, device=device, dtype=dtype)
-        if self._mu is not None and self._mu.shape[1] == B:
-            prev = self._mu[1:]  # drop the executed step; copes with a horizon that grew or shrank
-            n = min(L, prev.shape[0])
-            mu[:n] = prev[:n].to(device=device, dtype=dtype)
-        return mu.transpose(0, 1)
+# %% ../../nbs/core/08_planner.ipynb #0cfbe4bb
+@patch
+def init_mean(self: Planner, B: int, # latents
+              L: int, # horizon of this plan
+              device=None, dtype=torch.float32) -> torch.Tensor:
+    "The initial mean `[B, L, action_dim]`: the last plan's mean shifted by one step, zeros where it has none."
+    mu = torch.zeros(L, B, self.action_dim, device=device, dtype=dtype)
+    if self._mu is not None and self._mu.shape[1] == B:
+        prev = self._mu[1:]  # drop the executed step; copes with a horizon that grew or shrank
+        n = min(L, prev.shape[0])
+        mu[:n] = prev[:n].to(device=device, dtype=dtype)
+    return mu.transpose(0, 1)
 
-    @torch.no_grad()
-    def plan(self, model, # world model with `next`, `reward`, `Q`, `pi`
-             z: torch.Tensor, # latents `[B, latent]` (or one latent `[latent]`)
-             head: int = 0, # dynamics head used for the rollouts
-             eval_mode: bool = False, # True: no exploration noise on the returned action
-             step: int = 0, # agent steps so far, for the optional schedules
-             cond: torch.Tensor | None = None, # policy/critic conditioning, `[B, c]` or `[c]`
-            ) -> torch.Tensor:
-        "Plan from each latent; the first action of the refined plan, `[B, action_dim]` in [-1, 1]."
-        single = z.dim() == 1
-        if single: z = z[None]
-        with autocast(self.precision, z.device):  # one region: the weights are cast to bf16 once per plan
-            return self._plan(model, z, head, eval_mode, step, cond, single)
+# %% ../../nbs/core/08_planner.ipynb #29055da4
+@patch
+@torch.no_grad()
+def plan(self: Planner, model, # world model with `next`, `reward`, `Q`, `pi`
+         z: torch.Tensor, # latents `[B, latent]` (or one latent `[latent]`)
+         head: int = 0, # dynamics head used for the rollouts
+         eval_mode: bool = False, # True: no exploration noise on the returned action
+         step: int = 0, # agent steps so far, for the optional schedules
+         cond: torch.Tensor | None = None, # policy/critic conditioning, `[B, c]` or `[c]`
+        ) -> torch.Tensor:
+    "Plan from each latent; the first action of the refined plan, `[B, action_dim]` in [-1, 1]."
+    single = z.dim() == 1
+    if single: z = z[None]
+    with autocast(self.precision, z.device):  # one region: the weights are cast to bf16 once per plan
+        return self._plan(model, z, head, eval_mode, step, cond, single)
 
-    def _plan(self, model, z, head, eval_mode, step, cond, single):
-        "`plan`'s MPPI iterations (the model's outputs are cast back to the latents' dtype: the statistics stay fp32)."
-        c = self.cfg
-        B, A, dev, dt = z.shape[0], self.action_dim, z.device, z.dtype
-        L, N, Np, min_std = self.horizon(step), c.num_samples, self.num_pi, self.min_std(step)
-        M = N + Np
-        k = min(c.num_elites, M)
-        pi_actions = policy_trajectories(model, z, L, Np, self.policy_std, head, cond).to(dt) if Np > 0 else None
-        z_all, cond_all = z.repeat_interleave(M, 0), _repeat_cond(cond, B, M)
-        mu = self.init_mean(B, L, dev, dt).transpose(0, 1).contiguous()  # [L, B, A]
-        std = torch.full_like(mu, c.max_std)
-        bad = torch.finfo(dt).min
-        for _ in range(c.iterations):
-            actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
-            if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
-            value = _value_or_eager(self, model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
-                                    c.min_std if c.terminal_noise else 0.0).view(B, M).to(dt)  # TD-MPC: the fixed min_std, not the schedule's
-            value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
-            elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max
-            elite = actions.gather(2, idx.view(1, B, k, 1).expand(L, B, k, A))  # [L, B, k, A]
-            w = torch.softmax(c.temperature * (elite_value - elite_value[:, :1]), dim=1)  # [B, k]
-            wx = w.view(1, B, k, 1)
-            new_mu = (wx * elite).sum(2)
-            std = (wx * (elite - new_mu.unsqueeze(2)) ** 2).sum(2).sqrt().clamp(min_std, c.max_std)
-            mu = c.momentum * mu + (1 - c.momentum) * new_mu
-        choice = torch.multinomial(w, 1)  # one elite per latent, drawn by its weight
-        a = elite[0].gather(1, choice.view(B, 1, 1).expand(B, 1, A)).squeeze(1)
-        if not eval_mode: a = a + std[0] * torch.randn(B, A, device=dev, dtype=dt)
-        self._mu, self._std = torch.nan_to_num(mu, 0.0), std
-        a = _finite_action(a)
-        return a[0] if single else a
+@patch
+def _plan(self: Planner, model, z, head, eval_mode, step, cond, single):
+    "`plan`'s MPPI iterations (the model's outputs are cast back to the latents' dtype: the statistics stay fp32)."
+    c = self.cfg
+    B, A, dev, dt = z.shape[0], self.action_dim, z.device, z.dtype
+    L, N, Np, min_std = self.horizon(step), c.num_samples, self.num_pi, self.min_std(step)
+    M = N + Np
+    k = min(c.num_elites, M)
+    pi_actions = policy_trajectories(model, z, L, Np, self.policy_std, head, cond).to(dt) if Np > 0 else None
+    z_all, cond_all = z.repeat_interleave(M, 0), _repeat_cond(cond, B, M)
+    mu = self.init_mean(B, L, dev, dt).transpose(0, 1).contiguous()  # [L, B, A]
+    std = torch.full_like(mu, c.max_std)
+    bad = torch.finfo(dt).min
+    for _ in range(c.iterations):
+        actions = (mu.unsqueeze(2) + std.unsqueeze(2) * torch.randn(L, B, N, A, device=dev, dtype=dt)).clamp(-1, 1)
+        if Np > 0: actions = torch.cat([actions, pi_actions], 2)  # [L, B, M, A]
+        value = _value_or_eager(self, model, z_all, actions.view(L, B * M, A), self.gamma, head, cond_all,
+                                c.min_std if c.terminal_noise else 0.0).view(B, M).to(dt)  # TD-MPC: the fixed min_std, not the schedule's
+        value = torch.where(torch.isfinite(value), value, torch.full_like(value, bad))
+        elite_value, idx = value.topk(k, dim=1)  # sorted: elite_value[:, 0] is the max
+        elite = actions.gather(2, idx.view(1, B, k, 1).expand(L, B, k, A))  # [L, B, k, A]
+        w = torch.softmax(c.temperature * (elite_value - elite_value[:, :1]), dim=1)  # [B, k]
+        wx = w.view(1, B, k, 1)
+        new_mu = (wx * elite).sum(2)
+        std = (wx * (elite - new_mu.unsqueeze(2)) ** 2).sum(2).sqrt().clamp(min_std, c.max_std)
+        mu = c.momentum * mu + (1 - c.momentum) * new_mu
+    choice = torch.multinomial(w, 1)  # one elite per latent, drawn by its weight
+    a = elite[0].gather(1, choice.view(B, 1, 1).expand(B, 1, A)).squeeze(1)
+    if not eval_mode: a = a + std[0] * torch.randn(B, A, device=dev, dtype=dt)
+    self._mu, self._std = torch.nan_to_num(mu, 0.0), std
+    a = _finite_action(a)
+    return a[0] if single else a
 
 # %% ../../nbs/core/08_planner.ipynb #0e37d4aa
 class StubModel(nn.Module):
