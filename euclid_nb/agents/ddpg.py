@@ -18,7 +18,7 @@ from .snapshot import (SnapshotError, check_state_dict, explore_entry, explore_r
 
 # %% auto #0
 __all__ = ['DDPGActor', 'DDPGCritic', 'noisy_action', 'nstep_return', 'soft_update', 'ICMRepresentation', 'ddpg_networks',
-           'DDPGAgent', 'finetune_ddpg_agent']
+           'DDPGAgent', 'actor_input', 'finetune_ddpg_agent']
 
 # %% ../../nbs/agents/10_ddpg.ipynb #bdd54183
 class DDPGActor(nn.Module):
@@ -155,7 +155,7 @@ class DDPGAgent(LoopAgent):
                 f"explore={type(self.explore).__name__ if self.explore is not None else None}, params={n})")
 
 # %% ../../nbs/agents/10_ddpg.ipynb #e1693895
-def _with_skill(self: DDPGAgent, obs: torch.Tensor, skill: torch.Tensor | None = None) -> torch.Tensor:
+def actor_input(self: DDPGAgent, obs: torch.Tensor, skill: torch.Tensor | None = None) -> torch.Tensor:
     "`obs` `[B, obs_dim]` with the skill (`skill` `[B, S]`, else the current one broadcast) appended."
     if not self.skill_dim: return obs
     if skill is None:
@@ -170,7 +170,7 @@ def act_batch(self: DDPGAgent, obs: torch.Tensor, # [B, obs_dim] on the agent's 
               frame: int = 0, # environment frames so far (unused: URLB's noise schedule is constant on states)
              ) -> torch.Tensor:
     "The actor's mean, plus URLB's fixed-std noise when training (`LoopAgent.act` wraps it)."
-    mu = self.actor(_with_skill(self, obs))
+    mu = self.actor(actor_input(self, obs))
     return mu if eval_mode else noisy_action(mu, self.cfg.ddpg.std, clip=None)
 
 # %% ../../nbs/agents/10_ddpg.ipynb #ee3ed1ef
@@ -224,7 +224,7 @@ def td_target(self: DDPGAgent, reward: torch.Tensor, # `[B]` the window's (disco
 def window_inputs(self: DDPGAgent, batch) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     "`(x_t, a_t, x_{t+n})` of a `Batch`: the first and last states with the window's skill appended."
     sk = batch.extras["skill"][0] if self.skill_dim else None
-    return _with_skill(self, batch.obs[0], sk), batch.action[0], _with_skill(self, batch.obs[-1], sk)
+    return actor_input(self, batch.obs[0], sk), batch.action[0], actor_input(self, batch.obs[-1], sk)
 
 @patch
 def update_critic(self: DDPGAgent, x, action, reward, discount, next_x) -> dict:

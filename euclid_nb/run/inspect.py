@@ -15,7 +15,7 @@ from ..core.envs import make_env, PRETRAIN_TASKS
 from ..core.multihead import MultiHeadDynamics
 from ..agents.snapshot import read_snapshot
 from ..agents.euclid import Agent, paired_policies, pretrain_policy_std
-from ..agents.ddpg import DDPGAgent
+from ..agents.ddpg import DDPGAgent, actor_input
 
 # %% auto #0
 __all__ = ['rollout_policy', 'head_errors', 'inspect_snapshot', 'format_inspection']
@@ -85,7 +85,7 @@ def _inspect_ddpg(snap: dict, snapshot, episodes: int, seed: int) -> dict:
     for _ in range(episodes):
         ts, n = env.reset(), 0
         while not ts.last() and n != cut:
-            x = _ddpg_input(agent, torch.as_tensor(ts.observation, dtype=torch.float32)[None]); xs.append(x)
+            xs.append(actor_input(agent, torch.as_tensor(ts.observation, dtype=torch.float32)[None]))
             ts, n = env.step(agent.act(ts.observation)), n + 1  # with the pre-training noise (`ddpg.std`)
     u = agent.actor.policy(agent.actor.trunk(torch.cat(xs)))
     return {"snapshot": str(snapshot), "domain": domain, "frames": snap["frames"], "num_heads": 0,
@@ -94,10 +94,6 @@ def _inspect_ddpg(snap: dict, snapshot, episodes: int, seed: int) -> dict:
             "policies": [{"head": 0, "taken_at_frame": snap["frames"], "action_distance": None,
                           "saturated": round((u.tanh().abs() > 0.95).float().mean().item(), 4),
                           "pre_tanh_median": round(u.abs().median().item(), 3)}], "heads": []}
-
-def _ddpg_input(agent, obs):
-    "The actor's input: the observation, and the fixed skill for DIAYN / CIC."
-    return obs if agent.skill is None else torch.cat([obs, agent.skill.expand(obs.shape[0], -1)], -1)
 
 def inspect_snapshot(snapshot, # a pre-training snapshot file of kind `euclid`
                      episodes: int = 1, # rollouts per policy
