@@ -32,6 +32,7 @@ class LoopAgent:
     seed_burst: bool = False  # when the random frames end, make one update per agent step so far at once (TD-MPC)
     horizon_setting: str = "model.horizon"  # the setting that sets `update_horizon` (named when it is too long)
     per_alpha: float = 0.0  # prioritised replay's exponent (0: uniform sampling)
+    action_repeat: int = 1  # environment frames per agent step (`frames_per_step`; a seed burst counts steps with it)
 
     @property
     def acts_randomly(self) -> bool:
