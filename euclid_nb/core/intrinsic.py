@@ -9,6 +9,7 @@ from dataclasses import dataclass, replace
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
+from fastcore.basics import patch
 from .config import ExploreConfig, EXPLORE_METHODS
 from .nets import mlp, EnsembleMLP, orthogonal_init, adam
 
@@ -51,13 +52,9 @@ class IntrinsicReward(nn.Module):
         self.feat_dim, self.action_dim, self.cfg = feat_dim, action_dim, cfg
         self.optim: torch.optim.Optimizer | None = None
 
-    @property
-    def skill_every_steps(self) -> int:
-        "Agent steps between skill resamplings (the agent loop resamples with `sample_skill`); 0 without skills."
-        return self.cfg.skill_every_steps if self.skill_dim else 0
-
     def _init_optim(self):
-        "Adam on every parameter (call at the end of a subclass's `__init__`); none if there are no parameters."
+        ("Adam on every parameter (call at the end of a subclass's `__init__`); "
+         "none if there are no parameters.")
         params = list(self.parameters())
         self.optim = adam(params, lr=self.cfg.lr) if params else None
 
@@ -70,34 +67,49 @@ class IntrinsicReward(nn.Module):
         "One optimiser step on the method's loss; `{}` for methods with nothing to train."
         if self.optim is None: return {}
         loss, metrics = self.loss(batch.detach())
-        self.optim.zero_grad(set_to_none=True); loss.backward(); self.optim.step()
+        self.optim.zero_grad(set_to_none=True)
+        loss.backward()
+        self.optim.step()
         return {k: float(v) for k, v in metrics.items()}
 
     def reward(self, batch: Transitions) -> torch.Tensor:
         "Intrinsic reward `[B]` (no gradient)."
         raise NotImplementedError
 
-    def sample_skill(self, batch_size: int, # number of skills
-                     generator: torch.Generator | None = None, # CPU generator for reproducible skills
-                     device=None, # where to put them
-                    ) -> torch.Tensor | None: # `[batch_size, skill_dim]`, None without skills
-        "Draw skills from the skill prior."
-        return None
+# %% ../../nbs/core/07_intrinsic.ipynb #50f23419
+@patch(as_prop=True)
+def skill_every_steps(self: IntrinsicReward) -> int:
+    ("Agent steps between skill resamplings (the agent loop resamples with `sample_skill`); "
+     "0 without skills.")
+    return self.cfg.skill_every_steps if self.skill_dim else 0
 
-    def fixed_finetune_skill(self, device=None) -> torch.Tensor | None:
-        "The skill `[skill_dim]` the policy is conditioned on during fine-tuning; None without skills."
-        return None
+@patch
+def sample_skill(self: IntrinsicReward,
+                 batch_size: int, # number of skills
+                 generator: torch.Generator | None = None, # CPU generator, for reproducible skills
+                 device=None, # where to put them
+                ) -> torch.Tensor | None: # `[batch_size, skill_dim]`, None without skills
+    "Draw skills from the skill prior."
+    return None
 
-    def _need_skill(self, batch):
-        if batch.skill is None: raise ValueError(f"{type(self).__name__} needs batch.skill ([B, {self.skill_dim}])")
-        return batch.skill
+@patch
+def fixed_finetune_skill(self: IntrinsicReward, device=None) -> torch.Tensor | None:
+    "The skill `[skill_dim]` the policy is conditioned on during fine-tuning; None without skills."
+    return None
+
+@patch
+def _need_skill(self: IntrinsicReward, batch):
+    if batch.skill is None:
+        raise ValueError(f"{type(self).__name__} needs batch.skill ([B, {self.skill_dim}])")
+    return batch.skill
 
 # %% ../../nbs/core/07_intrinsic.ipynb #3bc60dc8
 class Disagreement(IntrinsicReward):
     "Ensemble of forward models; reward = variance of their predictions, averaged over dims."
     def __init__(self, feat_dim: int, action_dim: int, cfg: ExploreConfig):
         super().__init__(feat_dim, action_dim, cfg)
-        self.ensemble = EnsembleMLP(cfg.ensemble_size, feat_dim + action_dim, [cfg.forward_dim] * 2, feat_dim, act=nn.ReLU)
+        self.ensemble = EnsembleMLP(cfg.ensemble_size, feat_dim + action_dim, [cfg.forward_dim] * 2,
+                                    feat_dim, act=nn.ReLU)
         self._init_optim()
 
     def predict(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
@@ -105,15 +117,18 @@ class Disagreement(IntrinsicReward):
         return self.ensemble(torch.cat([obs, action], -1))
 
     def loss(self, batch):
-        "URLB's loss (`explore.disagreement_loss=l2`): the L2 norm of each member's error, averaged over the batch, summed over members."
+        ("URLB's loss (`explore.disagreement_loss=l2`): the L2 norm of each member's error, "
+         "averaged over the batch, summed over members.")
         diff = self.predict(batch.obs, batch.action) - batch.next_obs.unsqueeze(0)  # [K, B, D]
-        err = diff.norm(dim=-1).mean(1) if self.cfg.disagreement_loss == "l2" else diff.pow(2).mean((1, 2))  # [K]
+        if self.cfg.disagreement_loss == "l2": err = diff.norm(dim=-1).mean(1)  # [K]
+        else: err = diff.pow(2).mean((1, 2))
         return err.sum(), {"disagreement_loss": err.mean().detach()}
 
     @torch.no_grad()
     def reward(self, batch):
         pred = self.predict(batch.obs, batch.action)
-        K = pred.shape[0]  # the unbiased variance over members, written out: 25x faster than Tensor.var(0) on the CPU
+        # the unbiased variance over members, written out: 25x faster than Tensor.var(0) on the CPU
+        K = pred.shape[0]
         return (pred - pred.mean(0)).pow(2).sum(0).mean(-1) / max(K - 1, 1)
 
 # %% ../../nbs/core/07_intrinsic.ipynb #a0f7a8e6
@@ -123,15 +138,17 @@ def knn_distances(x: torch.Tensor, # `[B, D]` features
                  ) -> torch.Tensor: # `[B, k]`, ascending
     "Euclidean distances from every sample to its k nearest neighbours within the batch."
     B = x.shape[0]
-    d = torch.cdist(x, x, compute_mode="donot_use_mm_for_euclid_dist")  # exact, no |a|^2 + |b|^2 - 2ab cancellation
+    # exact, no |a|^2 + |b|^2 - 2ab cancellation
+    d = torch.cdist(x, x, compute_mode="donot_use_mm_for_euclid_dist")
     if exclude_self: d.fill_diagonal_(float("inf"))
     k = min(k, B - 1 if exclude_self else B)
     return d.topk(k, dim=1, largest=False, sorted=True).values
 
 # %% ../../nbs/core/07_intrinsic.ipynb #cbf40ada
 class RunningMeanStd(nn.Module):
-    "Running mean and variance of a stream of scalars (parallel-merge update, URLB's `RMS`); state in buffers."
-    def __init__(self, epsilon: float = 1e-4, # initial pseudo-count (the prior mean 0, var 1 weigh this much)
+    ("Running mean and variance of a stream of scalars (parallel-merge update, URLB's `RMS`); "
+     "state in buffers.")
+    def __init__(self, epsilon: float = 1e-4, # initial pseudo-count (of the prior mean 0, var 1)
                 ):
         super().__init__()
         self.register_buffer("mean", torch.zeros(()))
@@ -158,13 +175,14 @@ class RunningMeanStd(nn.Module):
 # %% ../../nbs/core/07_intrinsic.ipynb #c2038e42
 def particle_entropy(rep: torch.Tensor, # `[B, D]` features
                      k: int, # neighbours
-                     normaliser: RunningMeanStd | None = None, # divide distances by its running statistic (URLB/CIC `knn_rms`)
+                     normaliser: RunningMeanStd | None = None, # divides the distances (`knn_rms`)
                      clip: float = 0.0, # then subtract `clip` and clamp at 0 (CIC's `knn_clip`)
                      update_stats: bool = True, # update the normaliser with these distances
                      exclude_self: bool = True, # leave each sample out of its own neighbours
-                     scale: str = "mean", # the normaliser's statistic: mean (URLB's PBE) | var (CIC's code)
+                     scale: str = "mean", # normaliser's statistic: mean (URLB's PBE) | var (CIC)
                     ) -> torch.Tensor: # `[B]`
-    "APT's reward `log(1 + mean of the k nearest-neighbour distances)`, optionally normalised by a running statistic and clipped."
+    ("APT's reward `log(1 + mean of the k nearest-neighbour distances)`, "
+     "optionally normalised by a running statistic and clipped.")
     if rep.shape[0] < 2: return rep.new_zeros(rep.shape[0])
     d = knn_distances(rep, k, exclude_self)
     if normaliser is not None:
@@ -175,8 +193,9 @@ def particle_entropy(rep: torch.Tensor, # `[B, D]` features
 
 # %% ../../nbs/core/07_intrinsic.ipynb #1eee7f1f
 class APT(IntrinsicReward):
-    "Particle-based entropy of the next-state features; no network of its own (EUCLID: its encoder's latent)."
-    batch_relative = True  # a sample's reward depends on the rest of its batch (its k nearest neighbours)
+    ("Particle-based entropy of the next-state features; "
+     "no network of its own (EUCLID: its encoder's latent).")
+    batch_relative = True  # a sample's reward depends on the rest of its batch (its k neighbours)
     def __init__(self, feat_dim: int, action_dim: int, cfg: ExploreConfig):
         super().__init__(feat_dim, action_dim, cfg)
         self.k = cfg.apt_k
@@ -185,8 +204,8 @@ class APT(IntrinsicReward):
 
     @torch.no_grad()
     def reward(self, batch, update_stats: bool = True):
-        return particle_entropy(batch.next_obs.detach(), self.k, self.normaliser, update_stats=update_stats,
-                                exclude_self=not self.cfg.knn_self)
+        return particle_entropy(batch.next_obs.detach(), self.k, self.normaliser,
+                                update_stats=update_stats, exclude_self=not self.cfg.knn_self)
 
 # %% ../../nbs/core/07_intrinsic.ipynb #839b14c4
 class DIAYN(IntrinsicReward):
@@ -221,12 +240,14 @@ class DIAYN(IntrinsicReward):
 
 # %% ../../nbs/core/07_intrinsic.ipynb #91093df2
 class CIC(IntrinsicReward):
-    "Contrastive skill/transition embeddings (CPC loss); reward = normalised particle entropy of the state embedding."
-    batch_relative = True  # a sample's reward depends on the rest of its batch (its k nearest neighbours)
+    ("Contrastive skill/transition embeddings (CPC loss); "
+     "reward = normalised particle entropy of the state embedding.")
+    batch_relative = True  # a sample's reward depends on the rest of its batch (its k neighbours)
     def __init__(self, feat_dim: int, action_dim: int, cfg: ExploreConfig):
         super().__init__(feat_dim, action_dim, cfg)
         S, H = cfg.cic_skill_dim, cfg.cic_hidden
-        self.skill_dim, self.k, self.temperature, self.clip = S, cfg.cic_k, cfg.cic_temperature, cfg.cic_knn_clip
+        self.skill_dim, self.k = S, cfg.cic_k
+        self.temperature, self.clip = cfg.cic_temperature, cfg.cic_knn_clip
         self.state_net = mlp(feat_dim, [H, H], S, act=nn.ReLU)
         self.pred_net = mlp(2 * S, [H, H], S, act=nn.ReLU)
         self.skill_net = mlp(S, [H, H], S, act=nn.ReLU)
@@ -236,7 +257,8 @@ class CIC(IntrinsicReward):
 
     def embed(self, batch: Transitions) -> tuple[torch.Tensor, torch.Tensor]:
         "(query from the skill `[B, S]`, key from the (s, s') pair `[B, S]`)."
-        key = self.pred_net(torch.cat([self.state_net(batch.obs), self.state_net(batch.next_obs)], -1))
+        pair = torch.cat([self.state_net(batch.obs), self.state_net(batch.next_obs)], -1)
+        key = self.pred_net(pair)
         return self.skill_net(self._need_skill(batch)), key
 
     def cpc_logits(self, batch: Transitions) -> torch.Tensor:
@@ -244,27 +266,31 @@ class CIC(IntrinsicReward):
         q, k = self.embed(batch)
         return F.normalize(q, dim=-1) @ F.normalize(k, dim=-1).T / self.temperature
 
-    def loss(self, batch):
-        logits = self.cpc_logits(batch)
-        labels = torch.arange(logits.shape[0], device=logits.device)
-        if self.cfg.cic_nce == "softmax": loss = F.cross_entropy(logits, labels)
-        else:  # CIC's code: the denominator sums every candidate, then takes off e^(1/T), the largest a cosine can give
-            neg = (logits.exp().sum(-1) - math.exp(1 / self.temperature)).clamp_min(1e-6)
-            loss = -(logits.diagonal() - torch.log(neg + 1e-6)).mean()
-        return loss, {"cic_loss": loss.detach(), "cic_acc": (logits.argmax(-1) == labels).float().mean()}
-
-    @torch.no_grad()
-    def reward(self, batch, update_stats: bool = True):
-        rep = self.state_net(batch.next_obs)
-        return particle_entropy(rep, self.k, self.normaliser, self.clip, update_stats=update_stats,
-                                exclude_self=not self.cfg.knn_self, scale=self.cfg.cic_knn_rms)
-
     def sample_skill(self, batch_size, generator=None, device=None):
         return torch.rand(batch_size, self.skill_dim, generator=generator).to(device)
 
     def fixed_finetune_skill(self, device=None):
         "0.5 in every dim (CIC's fine-tuning skill)."
         return torch.full((self.skill_dim,), 0.5, device=device)
+
+# %% ../../nbs/core/07_intrinsic.ipynb #810b602c
+@patch
+def loss(self: CIC, batch):
+    logits = self.cpc_logits(batch)
+    labels = torch.arange(logits.shape[0], device=logits.device)
+    if self.cfg.cic_nce == "softmax": loss = F.cross_entropy(logits, labels)
+    else:  # CIC's code: the sum over every candidate, less e^(1/T), the largest a cosine can give
+        neg = (logits.exp().sum(-1) - math.exp(1 / self.temperature)).clamp_min(1e-6)
+        loss = -(logits.diagonal() - torch.log(neg + 1e-6)).mean()
+    acc = (logits.argmax(-1) == labels).float().mean()
+    return loss, {"cic_loss": loss.detach(), "cic_acc": acc}
+
+@patch
+@torch.no_grad()
+def reward(self: CIC, batch, update_stats: bool = True):
+    rep = self.state_net(batch.next_obs)
+    return particle_entropy(rep, self.k, self.normaliser, self.clip, update_stats=update_stats,
+                            exclude_self=not self.cfg.knn_self, scale=self.cfg.cic_knn_rms)
 
 # %% ../../nbs/core/07_intrinsic.ipynb #bc041e44
 class RandomExploration(IntrinsicReward):
@@ -278,8 +304,11 @@ class RandomExploration(IntrinsicReward):
     def reward(self, batch): return batch.next_obs.new_zeros(batch.next_obs.shape[0])
 
 # %% ../../nbs/core/07_intrinsic.ipynb #590a3129
-INTRINSIC_REWARDS = {"disagreement": Disagreement, "apt": APT, "diayn": DIAYN, "cic": CIC, "random": RandomExploration}
-SKILL_METHODS = ("diayn", "cic")  # their fine-tuning keeps the module: a fixed skill conditions the policy (URLB); the rest fine-tune without it
+INTRINSIC_REWARDS = {"disagreement": Disagreement, "apt": APT, "diayn": DIAYN, "cic": CIC,
+                     "random": RandomExploration}
+# their fine-tuning keeps the module: a fixed skill conditions the policy (URLB); the rest fine-tune
+# without it
+SKILL_METHODS = ("diayn", "cic")
 
 def make_intrinsic(method: str, # one of `INTRINSIC_REWARDS`: disagreement, apt, diayn, cic, random
                    feat_dim: int, # feature width (EUCLID: the latent dim)
@@ -288,5 +317,6 @@ def make_intrinsic(method: str, # one of `INTRINSIC_REWARDS`: disagreement, apt,
                   ) -> IntrinsicReward:
     "Build the intrinsic reward module `method`."
     if method not in INTRINSIC_REWARDS:
-        raise ValueError(f"unknown exploration method {method!r}; valid: {', '.join(INTRINSIC_REWARDS)}")
+        raise ValueError(f"unknown exploration method {method!r}; "
+                         f"valid: {', '.join(INTRINSIC_REWARDS)}")
     return INTRINSIC_REWARDS[method](feat_dim, action_dim, cfg)
