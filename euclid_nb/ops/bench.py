@@ -124,6 +124,7 @@ def tdmpc_code_agent(src, # TD-MPC's `src/` folder (or the checkout holding it)
         for name in [k for k in sys.modules if k == "algorithm" or k.startswith("algorithm.")]:
             del sys.modules[name]
 
+# %% ../../nbs/ops/15_bench.ipynb #a05b22f4
 TDMPC_PAST_SCHEDULES = 10**6  # a step past TD-MPC's schedules: horizon 5, std min_std
 
 def tdmpc_code_rates(src, # TD-MPC's `src/` folder (or the checkout holding it)
