@@ -7,7 +7,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 from euclid_nb.ops.costs import plan
 sys.path.insert(0, str(ROOT / "tools")); from run_costs import by_stage  # the tool's stage sums
-from euclid_nb.testing import fake_finished_run as fake_run  # shared with nbs/ops/17d_costs.ipynb
+from euclid_nb.testing import fake_finished_run as fake_run  # shared with nbs/ops/17d_rates and 17e_costs
 
 MANIFEST = '''id = "costs"
 profile = "cpu"

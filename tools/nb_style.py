@@ -26,6 +26,15 @@ def notebook_stats(path: Path) -> dict:
             "median_lines": statistics.median(lines) if lines else 0,
             "with_example": sum(example_after(i) for i in exports)}
 
+def written_lines(text: str) -> list[str]:
+    "A module's lines but nbdev's generated `__all__` (nbdev wraps it at 120 characters, not a setting)."
+    out, in_all = [], False
+    for l in text.splitlines():
+        if l.startswith("__all__ = ["): in_all = True
+        if not in_all: out.append(l)
+        if in_all and l.rstrip().endswith("]"): in_all = False
+    return out
+
 def semicolons(text: str) -> int:
     "Statements joined with `;` (tokens, so not those inside strings)."
     try: return sum(t.type == tokenize.OP and t.string == ";" for t in tokenize.generate_tokens(io.StringIO(text).readline))
@@ -41,11 +50,12 @@ def main(per_notebook: bool = False):
                  if c["cell_type"] == "code" and "".join(c["source"]).lstrip().startswith("#| export")]]
     lib = [p for p in (ROOT / "euclid_nb").rglob("*.py") if p.name != "_modidx.py"]
     text = {p: p.read_text() for p in lib}
-    long = sum(len(l) > 100 for t in text.values() for l in t.splitlines())
+    long = sum(len(l) > 100 for t in text.values() for l in written_lines(t))
     semi = sum(semicolons(t) for t in text.values())
     print(f"library notebooks: {len(nbs)}; export cells: {ex}; median export cell: {statistics.median(all_lines)} lines; "
           f"followed by an example with output: {sum(r['with_example'] for r in rows)} of {ex} "
           f"({100 * sum(r['with_example'] for r in rows) / ex:.0f}%)")
-    print(f"library: {len(lib)} modules; lines over 100 characters: {long}; statements joined with ';': {semi}")
+    print(f"library: {len(lib)} modules; lines over 100 characters (nbdev's __all__ aside): {long}; "
+          f"statements joined with ';': {semi}")
 
 if __name__ == "__main__": main("--per-notebook" in sys.argv)

@@ -16,14 +16,14 @@ frames follow from the median.
 With --plan: the manifest's runs, grouped by stage (each [[runs]] table's `stage` label) and kind, each priced at the
 wall-clock rate of the finished runs of its kind (one thread each, two side by side, the same profile, precision and
 planner compile): frames over wall seconds once the run learns, evaluations, head selection and snapshots included
-(`euclid_nb.ops.costs.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
+(`euclid_nb.ops.rates.wall_rate`). A kind with no finished run is priced at the nearest kind (same method, mode and heads,
 then same method and mode), and says so. Each is priced for this machine: first at its kind's rate times this machine's
-speed now (`euclid_nb.ops.costs.speed_now`: the median, over the sittings it started in the last 6 hours, of each sitting's
+speed now (`euclid_nb.ops.rates.speed_now`: the median, over the sittings it started in the last 6 hours, of each sitting's
 episode rate over its kind's, where it has 3 of them in the kind's precision); else at the rate of the runs of the kind
 made on it (their sittings.csv), else at the others' rate times this machine's speed (`euclid_nb.ops.costs.speed_factor`: that of
 the method's runs in the same mode, where this machine has 3 of them to compare, else the method's, else that of all runs
 if there are 3 of those, always of the kind's precision: none if this machine has fewer than 3 runs in it); the
-`rate_from` column says which. The pricing is `euclid_nb.ops.costs` (nbs/ops/17d_costs.ipynb).
+`rate_from` column says which. The rates are `euclid_nb.ops.rates` (nbs/ops/17d_rates.ipynb), the pricing `euclid_nb.ops.costs` (nbs/ops/17e_costs.ipynb).
 Zero-shot runs (every head on every task, planning only) are priced at the zero-shot runs' rate, and while there is
 none at the fine-tuning rate, an over-estimate.
 Machine-hours are core-hours over `--workers`; the last column adds them up in the order the runs go, and
@@ -38,7 +38,9 @@ from datetime import datetime, timezone
 from pathlib import Path
 import pandas as pd
 from euclid_nb.core.config import ConfigError
-from euclid_nb.ops.costs import plan, rates, run_kind, speed_factors, this_machine  # the pricing lives in the library (nbs/ops/17d_costs.ipynb); `euclid sweep --deadline` uses it too
+# the pricing lives in the library (nbs/ops/17d_rates, 17e_costs); `euclid sweep --deadline` uses it too
+from euclid_nb.ops.costs import plan, speed_factors
+from euclid_nb.ops.rates import rates, run_kind, this_machine
 from euclid_nb.analysis.results import find_runs
 
 def costs(root="results", experiments=None) -> pd.DataFrame:

@@ -17,8 +17,10 @@ from ..run.rundir import (RunError, RunInterrupted, Terminated, done_summary, fi
                                   held_by)
 from .manifest import Manifest, Run
 from .costs import (
-    episode_rate, eval_rate, frames_left, learning_start, frames_reached, rates, run_frames,
-    seconds_left, seconds_to_checkpoint, spec_config, spec_kind, this_machine, deadline_rates)
+    frames_left, frames_reached, run_frames, seconds_left, seconds_to_checkpoint)
+from euclid_nb.ops.rates import (
+    deadline_rates, episode_rate, eval_rate, learning_start, rates, spec_config, spec_kind,
+    this_machine)
 
 # %% auto #0
 __all__ = ['threads_per_run', 'recorded_threads', 'command', 'run_done', 'finished_here', 'format_duration', 'start_process',
@@ -107,7 +109,7 @@ class Pool:
     "The local backend's state: what runs, what waits, and how each run ended."
     # a run that asks for bf16 waits where bf16 is emulated (the Ray backend: its nodes decide)
     checks_bf16 = True
-    # a deadline prices runs at this machine's speed (`costs.this_machine`; Ray: its nodes run them)
+    # a deadline prices runs at this machine's speed (`rates.this_machine`; Ray: its nodes run them)
     prices_here = True
     def __init__(self, m: Manifest, workers: int, retries: int, threads: int):
         self.m, self.workers, self.retries, self.threads = m, workers, retries, threads
@@ -198,7 +200,7 @@ class Pool:
         return False
 
     def kind(self, r: Run) -> tuple:
-        ("`costs.spec_kind` of `r` (with its pre-training's), as a key; once per run (it builds "
+        ("`rates.spec_kind` of `r` (with its pre-training's), as a key; once per run (it builds "
          "the config).")
         if r.name not in self.kinds:
             p = self.by_name.get(r.after)
@@ -235,7 +237,7 @@ class Pool:
         return False
 
     def own_rate(self, r: Run) -> tuple | None:
-        ("A running run's (frames/s, frame): `costs.episode_rate` of its last 5 learning episodes "
+        ("A running run's (frames/s, frame): `rates.episode_rate` of its last 5 learning episodes "
          "of this sitting, or the wall clock between this sitting's evaluations from its first "
          "learning episode's end (`costs.eval_rate`, `learning_start`) if slower; None before 3 "
          "episodes, or unreadable (no verdict, no crash).")

@@ -18,7 +18,7 @@ from ..run.rundir import RunError, finished, check_finished_logs, held_by
 from .manifest import Manifest, Run, load_manifest, select_runs, differences
 from .pool import (Pool, command, threads_per_run, recorded_threads, finished_here,
                                 format_duration)
-from .costs import deadline_rates, this_machine
+from .rates import deadline_rates, this_machine
 
 # %% auto #0
 __all__ = ['parse_duration', 'parse_deadline', 'sweep', 'adopt']

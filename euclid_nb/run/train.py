@@ -159,11 +159,11 @@ def run(cfg: Config, # the full config (method, task or domain, seed)
     # -- everything that can refuse the run comes first: a refused run leaves no file behind
     if cfg.train.threads: torch.set_num_threads(cfg.train.threads)
     device = resolve_device(cfg.train.device)
-    snap = None
     if mode == "finetune":
         if snapshot is None: raise ValueError("fine-tuning needs a snapshot")
         # `euclid finetune` reads it once, for its config and here
         snap = snap if snap is not None else read_snapshot(snapshot)
+    else: snap = None  # only a fine-tuning starts from a snapshot
     if mode == "pretrain" and cfg.domain not in PRETRAIN_TASKS:
         raise ConfigError(f"domain: {cfg.domain!r} is not one of {tuple(PRETRAIN_TASKS)}")
     task = PRETRAIN_TASKS[cfg.domain] if mode == "pretrain" else cfg.task
