@@ -1,1 +1,2 @@
-"Agents built from the core: the interface the training loop uses (base), EUCLID / TD-MPC, the DDPG baselines, and pre-training snapshots."
+"""Agents built from the core: the interface the training loop uses (base), EUCLID / TD-MPC, the
+DDPG baselines, and pre-training snapshots."""

@@ -1,1 +1,2 @@
-"Reading a store of runs: results and learning curves, intervals and verdicts (stats), rliable aggregates over tasks."
+"""Reading a store of runs: results and learning curves, intervals and verdicts (stats), rliable
+aggregates over tasks, the study helpers."""

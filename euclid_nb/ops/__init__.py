@@ -1,1 +1,2 @@
-"Running many runs: manifests, the local pool and its deadline, sweeps (local or Ray), pricing from measured rates, benchmarks, the demo."
+"""Running many runs: manifests, the local pool and its deadline, sweeps (local or Ray), measured
+rates and the prices made from them, benchmarks, the demo."""

@@ -106,7 +106,8 @@ def price(r: pd.DataFrame, # from `rates`
         if "repeat" not in use or "repeat" not in kind: return float(use.wall_fps.median())
         return float((use.wall_fps / use.repeat).median() * kind["repeat"])
 
-    # all of `use` at this machine's speed now; else its runs among `use`, else all of them at its speed
+    # all of `use` at this machine's speed now; else its runs among `use`, else all of them at
+    # its speed
     def at(use, how, note=""):
         speeds, whose = r.attrs.get("speed_now") or {}, f"{kind['precision']} {kind['method']}"
         # the method's own sittings first

@@ -1,1 +1,2 @@
-"One run: its config from a spec, its folder (locks, logs, checkpoints, sittings), the training loop, zero-shot evaluation, snapshot inspection, rendering."
+"""One run: its config from a spec, its folder (locks, logs, checkpoints, sittings), the training
+loop, zero-shot evaluation, snapshot inspection, rendering."""
