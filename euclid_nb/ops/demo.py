@@ -15,7 +15,7 @@ from ..core.config import make_config
 from ..run.train import run
 from ..run.rundir import RunError, finished
 from ..analysis.results import load_runs, summarize, plot_curves
-from .pool import start_process, end_process
+from .attempts import start_process, end_process
 
 # %% auto #0
 __all__ = ['REPO', 'TOUR_SNAPSHOT', 'TOUR_STUDY', 'TOUR_TASK', 'TOUR_FINETUNE_FRAMES', 'TOUR_TIME', 'DEMO_TASK',

@@ -16,8 +16,9 @@ from pathlib import Path
 from ..core.config import ConfigError
 from ..run.rundir import RunError, finished, check_finished_logs, held_by
 from .manifest import Manifest, Run, load_manifest, select_runs, differences
-from .pool import (Pool, command, threads_per_run, recorded_threads, finished_here,
-                                format_duration)
+from .pool import Pool
+from .attempts import (command, threads_per_run, recorded_threads, finished_here,
+                                    format_duration)
 from .rates import deadline_rates, this_machine
 
 # %% auto #0

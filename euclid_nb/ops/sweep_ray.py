@@ -10,7 +10,8 @@ import signal, subprocess, threading, time
 from contextlib import contextmanager
 from ..run.rundir import RunError
 from .manifest import Manifest
-from .pool import Pool, start_process, threads_per_run
+from .pool import Pool
+from .attempts import start_process, threads_per_run
 
 # %% auto #0
 __all__ = ['RAY_MISSING', 'import_ray', 'attempt', 'ray_sizes', 'ray_pool']
