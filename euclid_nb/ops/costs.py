@@ -16,7 +16,7 @@ from .rates import KIND, rates, spec_config, spec_kind, this_machine, zero_shot_
 __all__ = ['speed_ratios', 'speed_factor', 'speed_factors', 'price', 'run_frames', 'checkpoint_frame', 'frames_reached',
            'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
 
-# %% ../../nbs/ops/17e_costs.ipynb #58cc633d
+# %% ../../nbs/ops/17e_costs.ipynb #32d61384
 def speed_ratios(r: pd.DataFrame, # from `rates` with `here`
                 ) -> pd.DataFrame:
     ("One row per finished run made here whose kind also finished elsewhere: its method, mode, "
@@ -38,6 +38,7 @@ def speed_ratios(r: pd.DataFrame, # from `rates` with `here`
         columns=cols,
     )
 
+# %% ../../nbs/ops/17e_costs.ipynb #356d1133
 def speed_factor(r: pd.DataFrame, # from `rates` with `here`
                  method: str | None = None, # the method to price: its own runs' factor first
                  mode: str | None = None, # with `method`: its runs in this mode first
@@ -144,7 +145,7 @@ def price(r: pd.DataFrame, # from `rates`
         )
     return float("nan"), "no finished run"
 
-# %% ../../nbs/ops/17e_costs.ipynb #0529a407
+# %% ../../nbs/ops/17e_costs.ipynb #32b12cc6
 def run_frames(spec: dict, # a manifest run's values (`Run.spec`)
                parent: dict | None = None, # its pre-training's (a zero-shot run's heads)
               ) -> int:
@@ -160,6 +161,7 @@ def run_frames(spec: dict, # a manifest run's values (`Run.spec`)
         heads, spec.get("tasks") or DOMAINS[spec["domain"]], spec.get("episodes", 5)
     )
 
+# %% ../../nbs/ops/17e_costs.ipynb #64a81d67
 def checkpoint_frame(out: Path) -> int | None:
     ("The frame a run's checkpoint.pt resumes from (its loop counters, read memory-mapped); None "
      "without one, or unreadable.")
@@ -190,6 +192,7 @@ def frames_left(run, # a `sweep.Run`
     total = run_frames(run.spec, parent.spec if parent else None)
     return total if run.spec["command"] == "zero-shot" else max(total - frames_reached(run.out), 0)
 
+# %% ../../nbs/ops/17e_costs.ipynb #6f9f4238
 def seconds_left(run, # a `sweep.Run`
                  r: pd.DataFrame, # from `rates`
                  parent=None, # its pre-training's `Run`, for a fine-tuning or zero-shot run

@@ -17,7 +17,7 @@ __all__ = ['KIND', 'run_kind', 'spec_config', 'spec_kind', 'wall_seconds', 'wall
            'eval_rate', 'learning_start', 'machine_name', 'this_machine', 'kept_sittings', 'run_machine',
            'sitting_rates', 'speed_now', 'rates', 'deadline_rates']
 
-# %% ../../nbs/ops/17d_rates.ipynb #2da30cba
+# %% ../../nbs/ops/17d_rates.ipynb #cd459f80
 KIND = ["method", "mode", "explore", "heads", "separate", "profile", "precision", "compile"]
 
 def _domain(cfg: dict) -> str:
@@ -44,6 +44,7 @@ def run_kind(cfg: dict) -> dict:
         ),
     }
 
+# %% ../../nbs/ops/17d_rates.ipynb #5cab9764
 def spec_config(spec: dict, # a manifest run's values (`Run.spec`): command, agent, profile, set ...
                 sets: list | None = None, # `key=value`s in place of its own `set` (its parent's)
                ):
@@ -56,6 +57,7 @@ def spec_config(spec: dict, # a manifest run's values (`Run.spec`): command, age
         method=method,
     )
 
+# %% ../../nbs/ops/17d_rates.ipynb #dcbac7f3
 def spec_kind(spec: dict, # a manifest run's values (`Run.spec`)
               parent: dict | None = None, # its pre-training's values (fine-tuning, zero-shot)
              ) -> dict:
@@ -161,7 +163,7 @@ def learning_start(d: Path, # a run folder, finished or not
     t = t[(t.updates > 0) & (t.frame > after)]
     return int(t.frame.iloc[0]) if len(t) else None
 
-# %% ../../nbs/ops/17d_rates.ipynb #1511a626
+# %% ../../nbs/ops/17d_rates.ipynb #59b11ea2
 def machine_name(info: dict, # `rundir.machine_info`'s fields, or a row of a run's sittings.csv
                 ) -> str:
     ("A machine as pricing tells them apart: its CPU model and bf16 units, and its GPU if it has "
@@ -174,6 +176,7 @@ def this_machine() -> str:
     from euclid_nb.run.rundir import machine_info  # torch: the GPU's name
     return machine_name(machine_info())
 
+# %% ../../nbs/ops/17d_rates.ipynb #3f460503
 def kept_sittings(s: pd.DataFrame, # a run's sittings.csv, in start order
                  ) -> pd.DataFrame:
     ("The sittings whose work the run still holds, each with `until`: the lowest start "
@@ -200,6 +203,7 @@ def run_machine(d: Path, # the run folder
     names = {machine_name(row) for row in kept_sittings(s).to_dict("records")}
     return names.pop() if len(names) == 1 else "mixed" if names else None
 
+# %% ../../nbs/ops/17d_rates.ipynb #2aff6bb2
 def sitting_rates(d: Path, # the run folder
                   sittings: pd.DataFrame | None = None, # its sittings.csv if read (None: read it)
                  ) -> pd.DataFrame:
