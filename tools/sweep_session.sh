@@ -3,7 +3,7 @@
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 [WORKERS [SWEEP OPTIONS...]]
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 2 --stage 1   # only stage 1's runs (--only GLOBS too)
 #   bash tools/sweep_session.sh experiments/walker_cpubench.toml 18:20 2 --grace 10m # a run ending by 18:30 finishes (nothing starts after 18:20)
-# - The code the runs import, and the manifest, are a git worktree of HEAD in /tmp/sweep_code/EXPERIMENT-HHMMSS (edits and
+# - The code the runs import, and the manifest, are a git worktree of HEAD in /tmp/sweep_code/EXPERIMENT-HHMMSS-PID (edits and
 #   exports made in this checkout during the session do not reach runs started later); results still go to this
 #   checkout's results/. Two sessions can run at once (of two experiments, or of one with --only picking other runs),
 #   each pinned to its own core:
@@ -17,7 +17,7 @@
 # - tools/commit_runs.sh commits the finished runs with their logs, all those finished since its last pass in one commit, every
 #   COMMIT_EVERY seconds (default 1800); when the sweep ends, the loop stops, a last
 #   pass commits what finished, and tools/tidy_runs.sh removes the folders and logs of starts that kept nothing.
-# Both go on in the background with nohup; their logs are in /tmp/sweep_session/EXPERIMENT-HHMMSS/. Stop: kill the PIDs it prints.
+# Both go on in the background with nohup; their logs are in /tmp/sweep_session/EXPERIMENT-HHMMSS-PID/. Stop: kill the PIDs it prints.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 manifest=${1:?usage: sweep_session.sh MANIFEST DEADLINE [WORKERS]}
@@ -27,7 +27,7 @@ shift $(( $# < 3 ? $# : 3 ))  # what is left goes to euclid sweep as it is (--st
 [ -f "$manifest" ] || { echo "sweep_session: no manifest $manifest" >&2; exit 2; }
 [ -x .venv/bin/python ] || { echo "sweep_session: no .venv; run bash tools/setup.sh first" >&2; exit 2; }
 exp=$(.venv/bin/python -c "import sys, tomllib; print(tomllib.load(open(sys.argv[1], 'rb'))['id'])" "$manifest")
-here=$(pwd); stamp=$(date +%H%M%S); code=/tmp/sweep_code/$exp-$stamp; logs=/tmp/sweep_session/$exp-$stamp
+here=$(pwd); stamp=$(date +%H%M%S)-$$; code=/tmp/sweep_code/$exp-$stamp; logs=/tmp/sweep_session/$exp-$stamp
 mkdir -p "$logs" "results/$exp" "$(dirname "$code")"
 # check the arguments the way the sweep will before anything starts (bad input: one line, exit 2)
 .venv/bin/python -m euclid_nb.cli sweep "$manifest" --root results --deadline "$deadline" --fill-idle "$@" --dry-run > /dev/null

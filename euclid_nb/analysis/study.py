@@ -17,8 +17,9 @@ from .stats import verdict
 from .aggregate import returns_at, score_matrices, per_task_table
 
 # %% auto #0
-__all__ = ['run_state', 'frames_logged', 'Study', 'fmt_num', 'paired_returns', 'table_at', 'scores_at', 'head_noise',
-           'heads_vs_seeds', 'heads_vs_noise', 'selection_vs_zero_shot', 'agreement']
+__all__ = ['run_state', 'frames_logged', 'Study', 'fmt_num', 'paired_returns', 'table_at', 'scores_at', 'curve_mean',
+           'selected_zero_shot', 'head_noise', 'heads_vs_seeds', 'heads_vs_noise', 'selection_vs_zero_shot',
+           'agreement']
 
 # %% ../../nbs/analysis/12c_study.ipynb #522f6b9e
 def run_state(out, # a run folder
@@ -133,6 +134,41 @@ def scores_at(evals: pd.DataFrame, frame: int, tasks: list, methods: list) -> di
         try: out.update(score_matrices(per_run, tasks, [m]))
         except ValueError: pass  # no seed with all the tasks yet
     return out
+
+# %% ../../nbs/analysis/12c_study.ipynb #37f3c68f
+def curve_mean(evals: pd.DataFrame, # evaluations, from `results.load_runs`
+               upto: int, # the stretch's last fine-tuning frame
+               start: int = 5000, # its first (every method evaluates there)
+              ) -> pd.DataFrame:
+    ("One row per run, as `returns_at` gives: the mean return over frames `start`..`upto` "
+     "(the area under its curve / the span).")
+    if not start < upto:
+        raise ValueError(f"curve_mean: start ({start}) must be below upto ({upto})")
+    ends = returns_at(evals, upto) if len(evals) else pd.DataFrame()
+    if ends.empty: return ends
+    area = {}
+    for run, g in evals[evals.run.isin(ends.run)].groupby("run"):
+        g = g[(g.frame >= start) & (g.frame <= upto)].sort_values("frame")
+        if len(g) < 2 or g.frame.iloc[0] != start or g.episode_return.isna().any(): continue
+        area[run] = np.trapezoid(g.episode_return, g.frame) / (upto - start)
+    out = ends[ends.run.isin(area)].copy()
+    return out.assign(episode_return=out.run.map(area), start=start).reset_index(drop=True)
+
+# %% ../../nbs/analysis/12c_study.ipynb #3ab8d388
+def selected_zero_shot(evals: pd.DataFrame, # evaluations, from `results.load_runs`
+                      ) -> pd.DataFrame:
+    ("One row per run with a head_selection.json: the chosen head, the heads, and the chosen "
+     "head's zero-shot return as `episode_return`.")
+    ends = returns_at(evals) if len(evals) else pd.DataFrame()
+    rows = []
+    for r in ends.to_dict("records"):
+        f = Path(r["run"]) / "head_selection.json"
+        if not f.exists(): continue
+        hs = json.loads(f.read_text())
+        rows.append({**r, "frame": hs["frames"], "head": hs["chosen_head"],
+                     "heads": len(hs["zero_shot_returns"]),
+                     "episode_return": hs["zero_shot_returns"][hs["chosen_head"]]})
+    return pd.DataFrame(rows, columns=[*ends.columns, "head", "heads"])
 
 # %% ../../nbs/analysis/12c_study.ipynb #68aea84a
 def head_noise(zs: pd.DataFrame) -> pd.Series:

@@ -19,7 +19,7 @@ from ..agents.euclid import Agent, paired_policies, pretrain_policy_std
 from ..agents.ddpg import DDPGAgent, actor_input
 
 # %% auto #0
-__all__ = ['rollout_policy', 'head_errors', 'inspect_snapshot', 'format_inspection']
+__all__ = ['rollout_policy', 'head_errors', 'inspect_snapshot', 'format_inspection', 'inspection', 'inspection_summary']
 
 # %% ../../nbs/run/13a_inspect.ipynb #4d614675
 @torch.no_grad()
@@ -207,3 +207,40 @@ def format_inspection(res: dict, # from `inspect_snapshot`
         base = "  ".join(f"{v:.3g}" for v in row["untrained_mse"])
         lines.append(f"head {h}  {one} | {multi}   [{base}]")
     return "\n".join(lines)
+
+# %% ../../nbs/run/13a_inspect.ipynb #5c0a8539
+def inspection(run, # a pre-training run folder
+               frames: int, # which snapshot: snapshot_<frames>.pt
+               keep: bool = True, # write inspect_<frames>.json when it is made here
+              ) -> dict | None:
+    ("`inspect_snapshot` of a run's snapshot, read from its kept JSON if there is one; "
+     "None if neither is there.")
+    run = Path(run)
+    kept, snap = run / f"inspect_{frames}.json", run / f"snapshot_{frames}.pt"
+    if kept.exists(): return json.loads(kept.read_text())
+    if not snap.exists(): return None
+    res = inspect_snapshot(snap)
+    res["snapshot"] = snap.name  # relative to the run
+    if keep: kept.write_text(json.dumps(res, indent=2) + "\n")
+    return res
+
+# %% ../../nbs/run/13a_inspect.ipynb #21acb518
+def inspection_summary(res: dict, # from `inspect_snapshot` or `inspection`
+                      ) -> dict:
+    ("One row: the policies' saturation, pre-tanh size and spread; the heads' errors on their "
+     "own policy's data.")
+    pol, heads = res["policies"], res["heads"]
+    n = len(pol)
+    row = {"frames": res["frames"],
+           "saturated (mean over policies)": float(np.mean([p["saturated"] for p in pol])),
+           "median |pre-tanh| (max over policies)": max(p["pre_tanh_median"] for p in pol),
+           "action distance (mean)": (float(np.mean([p["action_distance"] for p in pol]))
+                                      if n > 1 else np.nan)}
+    if not heads: return row  # DDPG: no dynamics model
+    own = [heads[h]["consistency_mse"][h] for h in range(n)]
+    worst = int(np.argmax(own))
+    best = [min(range(len(heads)), key=lambda k: heads[k]["consistency_mse"][j]) for j in range(n)]
+    mine = sum(b == j for j, b in enumerate(best))
+    return {**row, "own-data error, worst head": own[worst],
+            "untrained head on it": heads[worst]["untrained_mse"][worst],
+            "policies best modelled by their own head": f"{mine} of {n}"}
