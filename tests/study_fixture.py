@@ -3,6 +3,7 @@ folder (config.json from the same config code, done.json, eval.csv or zero_shot.
 study notebook's analysis can be tested end to end before (and independently of) its real runs."""
 import json
 from pathlib import Path
+import os
 import numpy as np
 import pandas as pd
 from euclid_nb.core.config import make_config
@@ -13,7 +14,9 @@ BASE = {"euclid": 600, "tdmpc": 500, "ddpg": 300}  # made-up final returns per m
 
 def make_study(root, # where the fake run folders go (root/walker_cpubench/<name>)
                seeds: int = 5, # runs with seed >= seeds are left out (as if not run yet)
-               manifest=ROOT / "experiments" / "walker_cpubench.toml"):
+               manifest=ROOT / "experiments" / "walker_cpubench.toml",
+               head_selection: bool = False, # EUCLID fine-tunings as the CLI writes them now: head_selection.json, first evaluation at 4k
+              ):
     "Write a fake finished run for every run of the manifest with seed < `seeds`; returns the number written."
     m = load_manifest(manifest, root)
     by, rng, n = {r.name: r for r in m.runs}, np.random.default_rng(0), 0
@@ -24,7 +27,7 @@ def make_study(root, # where the fake run folders go (root/walker_cpubench/<name
         cmd = v["command"]
         method = (parent.get("agent") if r.after else v.get("agent")) or ("tdmpc" if cmd == "train" else "euclid")
         sets = [s for s in [*(parent.get("set") or []), *(v.get("set") or [])] if method == "euclid" or not s.startswith("model.num_heads")]
-        cfg = make_config("cpu", *sets, method=method, task=v.get("task") or "walker_stand", seed=v["seed"]).to_dict()
+        cfg = make_config("cpu", *sets, method=method, variant=v.get("variant"), task=v.get("task") or "walker_stand", seed=v["seed"]).to_dict()
         cfg["explore"]["method"] = (parent if r.after else v).get("explore") or "disagreement"
         cfg.update(experiment=m.id, mode={"train": "scratch", "zero-shot": "zero_shot"}.get(cmd, cmd))
         if r.after: cfg["snapshot"] = str(by[r.after].out / f"snapshot_{v.get('snapshot') or 100_000}.pt")
@@ -39,7 +42,33 @@ def make_study(root, # where the fake run folders go (root/walker_cpubench/<name
             (r.out / "zero_shot.json").write_text(json.dumps({"snapshot": cfg["snapshot"], "pretrain_frames": 100_000, "episodes": 5, "tasks": tasks}))
         elif cmd != "pretrain":
             fr = np.arange(0, v["frames"] + 1, 5000)
+            if head_selection and cmd == "finetune" and method == "euclid":
+                zs = rng.uniform(20, 200, cfg["model"]["num_heads"])
+                (r.out / "head_selection.json").write_text(json.dumps({"zero_shot_returns": zs.tolist(), "chosen_head": int(zs.argmax()),
+                                                                       "frames": 4000, "snapshot": cfg["snapshot"]}))
+                fr[0] = 4000  # evaluated after the head selection's 4k frames
             ret = (BASE[method] * np.sqrt(fr / fr[-1]) + rng.normal(0, 40, len(fr))).clip(0, 1000)
             pd.DataFrame({"frame": fr, "episode_return": ret, "episode_return_std": 10.0, "wall_s": fr / 10}).to_csv(r.out / "eval.csv", index=False)
         n += 1
     return n
+
+def run_study(results: Path, notebook: str = "30_walker_cpubench.ipynb") -> str:
+    "Execute a study notebook on `results` (as nbdev-test does: IN_TEST, so no figure is written); its text outputs."
+    import nbformat
+    from nbclient import NotebookClient
+    nb = nbformat.read(ROOT / "nbs" / notebook, as_version=4)
+    env = {"IN_TEST": "1", "EUCLID_RESULTS": str(results)}
+    old = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)
+    try: NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT / "nbs")}}).execute()
+    finally:
+        for k, v in old.items():
+            if v is None: os.environ.pop(k, None)
+            else: os.environ[k] = v
+    out = []
+    for c in nb.cells:
+        for o in c.get("outputs", []):
+            assert o.output_type != "error", f"{o.ename}: {o.evalue}"
+            data = o.get("data", {})
+            out.append(o.get("text", "") + "".join(data.get("text/markdown", data.get("text/plain", ""))))  # a Markdown output by its text
+    return "\n".join(out)

@@ -1,28 +1,6 @@
 "nbs/30_walker_cpubench.ipynb end to end on a synthetic run store: every section renders, with the right sample sizes."
-import os, re
-from pathlib import Path
-import nbformat
-from nbclient import NotebookClient
-from study_fixture import make_study, ROOT
-
-def run_study(results: Path) -> str:
-    "Execute the study notebook on `results` (as nbdev-test does: IN_TEST, so no figure is written); its text outputs."
-    nb = nbformat.read(ROOT / "nbs" / "30_walker_cpubench.ipynb", as_version=4)
-    env = {"IN_TEST": "1", "EUCLID_RESULTS": str(results)}
-    old = {k: os.environ.get(k) for k in env}
-    os.environ.update(env)
-    try: NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT / "nbs")}}).execute()
-    finally:
-        for k, v in old.items():
-            if v is None: os.environ.pop(k, None)
-            else: os.environ[k] = v
-    out = []
-    for c in nb.cells:
-        for o in c.get("outputs", []):
-            assert o.output_type != "error", f"{o.ename}: {o.evalue}"
-            data = o.get("data", {})
-            out.append(o.get("text", "") + "".join(data.get("text/markdown", data.get("text/plain", ""))))  # a Markdown output by its text
-    return "\n".join(out)
+import re
+from study_fixture import make_study, run_study, ROOT
 
 def test_every_section_renders_from_a_full_study(tmp_path):
     assert make_study(tmp_path, seeds=5) == 242
