@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 # %% auto #0
-__all__ = ['verdict', 'bootstrap_ci', 'welch_df', 'compare', 'seeds_to_decide', 'welch_p', 'holm', 'parity_verdict']
+__all__ = ['verdict', 'bootstrap_ci', 'welch_df', 'compare', 'compare_gaps', 'seeds_to_decide', 'welch_p', 'holm',
+           'parity_verdict']
 
 # %% ../../nbs/analysis/12a_stats.ipynb #30963ed1
 def verdict(low: float, # the interval's lower end
@@ -102,6 +103,28 @@ def compare(a, # the method's value per seed
             "interval": ("paired " if paired else "") + ("bootstrap" if method == "bootstrap"
                                                         else "t" if paired else "Welch t"),
             "verdict": verdict(lo, hi, a.size, b.size, null=0, declared=declared)}
+
+# %% ../../nbs/analysis/12a_stats.ipynb #ad0367fd
+def compare_gaps(a, # the method's value per seed, in the first setting
+                 b, # the baseline's, in the first setting
+                 c, # the method's, in the second setting
+                 d, # the baseline's, in the second setting
+                 level: float = 0.95, # coverage of the interval
+                 declared: int | None = None, # the seeds the manifest declares (see `verdict`)
+                ) -> dict:
+    ("Is the gap `a - b` larger than the gap `c - d`? The difference of the two gaps, "
+     "its Welch t-interval and a verdict.")
+    g = [np.asarray(x, dtype=float) for x in (a, b, c, d)]
+    diff = float((g[0].mean() - g[1].mean()) - (g[2].mean() - g[3].mean()))
+    n = min(x.size for x in g)
+    if n < 2: lo = hi = float("nan")  # one seed has no spread to estimate
+    else:
+        v = [x.var(ddof=1) / x.size for x in g]
+        df = (sum(v) ** 2 / sum(vi ** 2 / (x.size - 1) for vi, x in zip(v, g))
+              if sum(v) > 0 else 1.0)
+        lo, hi = _t_interval(diff, sum(v), df, level)
+    return {"diff": diff, "low": lo, "high": hi, "n": n,
+            "verdict": verdict(lo, hi, n, n, null=0, declared=declared)}
 
 # %% ../../nbs/analysis/12a_stats.ipynb #79be721d
 def seeds_to_decide(a, # the method's value per seed
