@@ -17,7 +17,7 @@ def test_every_section_renders_from_a_full_rerun(tmp_path):
         assert f"P(EUCLID > {b}), area 5k-20k, 4 tasks" in text and f"P(EUCLID > {b}), area 5k-50k, 4 tasks" in text
     assert "Mean return over fine-tuning frames 5k-20k" in text
     assert "head chosen (runs)" in text  # the selected heads' zero-shot returns and counts
-    assert "TD-MPC after minus before the fix, walker_run" in text
+    assert "TD-MPC after minus before its fix, walker_run" in text and "DDPG + disagreement after minus before its fix, walker_flip" in text
     assert "all at once (Holm)" in text
     assert sorted((ROOT / "figures").iterdir()) == before  # IN_TEST: no tracked figure rewritten
 

@@ -267,6 +267,10 @@ def plot_curves(df: pd.DataFrame, # from `load_runs`
     fig, axes = plt.subplots(1, len(tasks), figsize=(5 * len(tasks), 3.6), squeeze=False)
     for ax, task in zip(axes[0], tasks):
         d = df[df.task == task]
+        if d.empty:  # a task of the study with no run yet: an empty panel that says so
+            ax.set_title(f"{task} (no runs yet)", fontsize=9)
+            ax.set_xticks([]); ax.set_yticks([])
+            continue
         here = [l for l in labels if l in set(d.label)]
         sns.lineplot(d, x="frame", y="episode_return", hue="label", hue_order=here, palette=palette,
                      errorbar=errorbar, seed=0, ax=ax, marker="o", markersize=3)
