@@ -19,7 +19,8 @@ from ..agents.euclid import Agent, paired_policies, pretrain_policy_std
 from ..agents.ddpg import DDPGAgent, actor_input
 
 # %% auto #0
-__all__ = ['rollout_policy', 'head_errors', 'inspect_snapshot', 'format_inspection', 'inspection', 'inspection_summary']
+__all__ = ['rollout_policy', 'head_errors', 'inspect_snapshot', 'format_inspection', 'inspection', 'inspection_summary',
+           'plot_head_errors']
 
 # %% ../../nbs/run/13a_inspect.ipynb #4d614675
 @torch.no_grad()
@@ -244,3 +245,27 @@ def inspection_summary(res: dict, # from `inspect_snapshot` or `inspection`
     return {**row, "own-data error, worst head": own[worst],
             "untrained head on it": heads[worst]["untrained_mse"][worst],
             "policies best modelled by their own head": f"{mine} of {n}"}
+
+# %% ../../nbs/run/13a_inspect.ipynb #b18c7374
+def plot_head_errors(shown: dict, # panel title -> an inspection with heads (`inspection`)
+                     title: str = "", # the figure's title
+                    ):
+    "Each inspection's head x policy-data error over an untrained head's, as a heat map per panel."
+    import textwrap
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(shown), figsize=(2.3 * len(shown), 3.0), squeeze=False)
+    for ax, (label, r) in zip(axes[0], shown.items()):
+        n = len(r["policies"])
+        m = (np.array([h["consistency_mse"][:n] for h in r["heads"]])
+             / np.array([h["untrained_mse"][:n] for h in r["heads"]]))
+        im = ax.imshow(m, vmin=0, vmax=1, cmap="viridis")
+        for i in range(m.shape[0]):
+            for j in range(m.shape[1]):
+                ax.text(j, i, f"{m[i, j]:.2f}", ha="center", va="center", fontsize=7,
+                        color="w" if m[i, j] < 0.6 else "k")
+        ax.set_title("\n".join(textwrap.wrap(label, 22)), fontsize=8)
+        ax.set_xlabel("policy's data"); ax.set_xticks(range(n)); ax.set_yticks(range(m.shape[0]))
+    axes[0][0].set_ylabel("head")
+    fig.colorbar(im, ax=axes[0].tolist(), shrink=0.8, label="error / untrained head's")
+    if title: fig.suptitle(title, fontsize=9, y=1.02)
+    return fig
