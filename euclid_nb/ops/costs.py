@@ -10,11 +10,11 @@ import math
 from pathlib import Path
 import numpy as np
 import pandas as pd
-from .rates import KIND, rates, spec_config, spec_kind, this_machine, zero_shot_frames
+from .rates import KIND, rates, spec_config, spec_kind, this_machine, wall_seconds, zero_shot_frames
 
 # %% auto #0
 __all__ = ['speed_ratios', 'speed_factor', 'speed_factors', 'price', 'run_frames', 'checkpoint_frame', 'frames_reached',
-           'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan']
+           'frames_left', 'seconds_left', 'seconds_to_checkpoint', 'plan', 'stage_hours']
 
 # %% ../../nbs/ops/17e_costs.ipynb #32d61384
 def speed_ratios(r: pd.DataFrame, # from `rates` with `here`
@@ -266,3 +266,25 @@ def plan(manifest, # a TOML manifest
     return out.round(
         {"wall_fps": 1, "core_hours": 1, "core_hours_left": 1, "machine_hours_so_far": 1}
     )
+
+# %% ../../nbs/ops/17e_costs.ipynb #e670eb7f
+def stage_hours(manifest, # a TOML manifest
+                root="results", # the run store (`plan`'s)
+                workers: int = 2, # runs at a time: machine-hours are core-hours over this
+                here: str | None = "this", # machine to price for (`plan`'s)
+               ) -> pd.DataFrame:
+    ("A manifest's stages: runs, finished, machine-hours in all and left (priced by `plan`), "
+     "and used: the finished runs' measured wall-clock time (`wall_seconds`, all their sittings).")
+    from euclid_nb.ops.manifest import load_manifest
+    from euclid_nb.run.rundir import done_summary
+    cost = plan(manifest, root, workers, here)
+    out = cost.groupby("stage", sort=False).agg(
+        runs=("runs", "sum"), finished=("done", "sum"),
+        machine_hours=("core_hours", "sum"), machine_hours_left=("core_hours_left", "sum"))
+    out["machine_hours_used"] = 0.0
+    for run in load_manifest(manifest, root).runs:
+        if done_summary(run.out) is not None:
+            hours = (wall_seconds(run.out) or 0) / 3600
+            out.loc[run.spec.get("stage", "-"), "machine_hours_used"] += hours
+    out[["machine_hours", "machine_hours_left", "machine_hours_used"]] /= workers
+    return out.round(1)
