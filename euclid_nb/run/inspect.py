@@ -213,14 +213,16 @@ def format_inspection(res: dict, # from `inspect_snapshot`
 def inspection(run, # a pre-training run folder
                frames: int, # which snapshot: snapshot_<frames>.pt
                keep: bool = True, # write inspect_<frames>.json when it is made here
+               episodes: int = 1, # rollouts per policy (> 1: kept as inspect_<frames>_<N>ep.json)
               ) -> dict | None:
     ("`inspect_snapshot` of a run's snapshot, read from its kept JSON if there is one; "
      "None if neither is there.")
     run = Path(run)
-    kept, snap = run / f"inspect_{frames}.json", run / f"snapshot_{frames}.pt"
+    name = f"inspect_{frames}.json" if episodes == 1 else f"inspect_{frames}_{episodes}ep.json"
+    kept, snap = run / name, run / f"snapshot_{frames}.pt"
     if kept.exists(): return json.loads(kept.read_text())
     if not snap.exists(): return None
-    res = inspect_snapshot(snap)
+    res = inspect_snapshot(snap, episodes=episodes)
     res["snapshot"] = snap.name  # relative to the run
     if keep: kept.write_text(json.dumps(res, indent=2) + "\n")
     return res
