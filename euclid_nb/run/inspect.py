@@ -20,7 +20,7 @@ from ..agents.ddpg import DDPGAgent, actor_input
 
 # %% auto #0
 __all__ = ['rollout_policy', 'head_errors', 'inspect_snapshot', 'format_inspection', 'inspection', 'inspection_summary',
-           'plot_head_errors']
+           'mechanism_checks', 'plot_head_errors']
 
 # %% ../../nbs/run/13a_inspect.ipynb #4d614675
 @torch.no_grad()
@@ -247,6 +247,28 @@ def inspection_summary(res: dict, # from `inspect_snapshot` or `inspection`
     return {**row, "own-data error, worst head": own[worst],
             "untrained head on it": heads[worst]["untrained_mse"][worst],
             "policies best modelled by their own head": f"{mine} of {n}"}
+
+# %% ../../nbs/run/13a_inspect.ipynb #151d7a0b
+def mechanism_checks(res: dict, # a multi-head pre-training's inspection (`inspection`)
+                     alpha0: list, # inspections of alpha = 0 runs, same budget (one head or four)
+                     control: dict | None = None, # the four-head alpha = 0 run's, for (b)
+                     margin: float = 0.05, # (a): at most this far above each alpha-0 run's
+                    ) -> dict:
+    "Criteria (a) saturation and (b) spread of a pre-training against its alpha-0 runs."
+    s = inspection_summary(res)
+    row = {"saturated": s["saturated (mean over policies)"],
+           "median |pre-tanh| (max)": s["median |pre-tanh| (max over policies)"],
+           "action distance": s["action distance (mean)"]}
+    refs = [inspection_summary(x)["saturated (mean over policies)"] for x in alpha0]
+    row["alpha-0 saturation"] = ", ".join(f"{x:.3f}" for x in refs) or "-"
+    row["(a) saturation"] = ("no alpha-0 run yet" if not refs else
+                             "holds" if all(row["saturated"] - x <= margin for x in refs)
+                             else "does not hold")
+    d0 = inspection_summary(control)["action distance (mean)"] if control is not None else np.nan
+    row["control's distance"] = d0
+    row["(b) spread"] = ("no control yet" if np.isnan(d0) else
+                         "holds" if row["action distance"] > d0 else "does not hold")
+    return row
 
 # %% ../../nbs/run/13a_inspect.ipynb #b18c7374
 def plot_head_errors(shown: dict, # panel title -> an inspection with heads (`inspection`)
